@@ -1,0 +1,29 @@
+"""fetrans: emotional facial expression transfer for marker motion capture.
+
+A thin Python front-end on the fetrans C++ library (the same library as the ``fetrans``
+command-line tool): the same parameter names, and the same numbers for the same seed.
+"""
+
+from ._core import (
+    Error,
+    InvalidArgument,
+    IoError,
+    NumericalError,
+    ParseError,
+    ShapeError,
+    __version__,
+    available_threads,
+    has_openmp,
+)
+
+__all__ = [
+    "Error",
+    "InvalidArgument",
+    "IoError",
+    "NumericalError",
+    "ParseError",
+    "ShapeError",
+    "__version__",
+    "available_threads",
+    "has_openmp",
+]

@@ -1,0 +1,11 @@
+#pragma once
+#include <pybind11/pybind11.h>
+
+namespace fetrans::python {
+
+namespace py = pybind11;
+
+/// Version, build information and the exception classes.
+void bind_core(py::module_& m);
+
+}  // namespace fetrans::python

@@ -1,0 +1,7 @@
+// The _core module: one bind_<area> function per area of the library.
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "fetrans native core (use the fetrans package, not this module directly)";
+  fetrans::python::bind_core(m);
+}

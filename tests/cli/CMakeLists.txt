@@ -1,0 +1,20 @@
+# CLI tests run the real executable (arguments must not contain "|"). fetrans_cli_test(NAME name ARGS ... [EXIT code]
+# [STDOUT regex] [STDERR regex]): the command must exit with `code` (default 0) and its output
+# must match the regexes.
+function(fetrans_cli_test)
+  cmake_parse_arguments(T "" "NAME;EXIT;STDOUT;STDERR" "ARGS" ${ARGN})
+  if(NOT DEFINED T_EXIT)
+    set(T_EXIT 0)
+  endif()
+  string(REPLACE ";" "|" args "${T_ARGS}")
+  add_test(NAME cli.${T_NAME}
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:fetrans_cli>" "-DARGS=${args}"
+                   "-DEXPECT_EXIT=${T_EXIT}" "-DEXPECT_STDOUT=${T_STDOUT}"
+                   "-DEXPECT_STDERR=${T_STDERR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_command.cmake")
+endfunction()
+
+file(GLOB FETRANS_CLI_TEST_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_tests.cmake")
+foreach(test_file ${FETRANS_CLI_TEST_FILES})
+  include(${test_file})
+endforeach()

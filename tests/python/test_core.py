@@ -1,0 +1,44 @@
+"""The package imports, reports its version, and maps library errors to Python exceptions."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+import fetrans
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_version_matches_the_header():
+    header = (ROOT / "include/fetrans/core/version.hpp").read_text()
+    expected = re.search(r'#define FETRANS_VERSION_STRING "([^"]+)"', header).group(1)
+    assert fetrans.__version__ == expected
+
+
+def test_threads_reported():
+    assert isinstance(fetrans.has_openmp(), bool)
+    assert fetrans.available_threads() >= 1
+
+
+@pytest.mark.parametrize(
+    "kind, python_base, message",
+    [
+        ("InvalidArgument", ValueError, "bad"),
+        ("ShapeError", ValueError, "bad"),
+        ("ParseError", ValueError, "take.c3d: byte 512: bad"),
+        ("IoError", OSError, "/no/such/file: bad"),
+        ("NumericalError", RuntimeError, "epoch 3: W: bad"),
+        ("Error", RuntimeError, "bad"),
+    ],
+)
+def test_errors_map_to_python_exceptions(kind, python_base, message):
+    with pytest.raises(python_base) as info:
+        fetrans._core._raise(kind, "bad")
+    assert str(info.value) == message
+    assert isinstance(info.value, getattr(fetrans, kind))
+
+
+def test_shape_error_is_an_invalid_argument():
+    with pytest.raises(fetrans.InvalidArgument):
+        fetrans._core._raise("ShapeError", "x")

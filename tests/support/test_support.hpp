@@ -1,0 +1,51 @@
+#pragma once
+// Paths and seeds for tests: fixture paths come from CMake (never the working directory),
+// the real-data folder from FETRANS_REALDATA, the base seed from FETRANS_TEST_SEED.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+namespace fetrans::testing {
+
+/// A file under data/fixtures/.
+inline std::filesystem::path fixture_path(const std::string& name) {
+  return std::filesystem::path(FETRANS_FIXTURE_DIR) / name;
+}
+
+/// The real-data folder (../shared/realdata), or an empty path when FETRANS_REALDATA is unset or
+/// does not exist. Use FETRANS_REQUIRE_REALDATA() to skip with a message.
+inline std::filesystem::path realdata_dir() {
+  const char* dir = std::getenv("FETRANS_REALDATA");
+  if (!dir || !*dir || !std::filesystem::is_directory(dir)) return {};
+  return std::filesystem::path(dir);
+}
+
+/// The base seed of random tests: FETRANS_TEST_SEED when set (to explore), else a fixed value.
+inline std::uint64_t test_seed() {
+  const char* text = std::getenv("FETRANS_TEST_SEED");
+  return text && *text ? std::strtoull(text, nullptr, 10) : 20141209u;
+}
+
+/// A fresh, empty temporary directory for one test, unique to this process (left behind for
+/// debugging; the system's temporary folder is cleaned by the OS).
+inline std::filesystem::path fresh_temp_dir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() /
+             ("fetrans-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace fetrans::testing
+
+#define FETRANS_REQUIRE_REALDATA()                                                   \
+  do {                                                                               \
+    if (::fetrans::testing::realdata_dir().empty())                                  \
+      GTEST_SKIP() << "FETRANS_REALDATA is not set to ../shared/realdata; skipping"; \
+  } while (0)

@@ -1,0 +1,11 @@
+#pragma once
+// The subcommands of the fetrans tool: each file defines setup_<name>, which adds the
+// subcommand, its options and its callback to the application. All logic lives in the library.
+
+#include <CLI/CLI.hpp>
+
+namespace fetrans::cli {
+
+void setup_info(CLI::App& app);
+
+}  // namespace fetrans::cli
