@@ -1,16 +1,36 @@
 include(GoogleTest)
 
-# One GoogleTest binary for all unit and integration tests: one link on a small machine.
-file(GLOB FETRANS_TEST_SOURCES CONFIGURE_DEPENDS
-     "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp")
-add_executable(fetrans_tests ${FETRANS_TEST_SOURCES})
-target_include_directories(fetrans_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
-target_link_libraries(fetrans_tests PRIVATE fetrans_io GTest::gtest GTest::gtest_main fetrans_compile_options)
-target_compile_definitions(fetrans_tests PRIVATE
-  FETRANS_FIXTURE_DIR="${PROJECT_SOURCE_DIR}/data/fixtures"
-  FETRANS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(fetrans_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+# One GoogleTest binary per area: tests/unit/<area>_*_test.cpp -> fetrans_<area>_tests, and
+# tests/integration/*.cpp -> fetrans_integration_tests. Building one area's tests
+# (ninja fetrans_io_tests) compiles only that area's test files.
+function(fetrans_add_test_binary name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+  target_link_libraries(${name} PRIVATE fetrans_io GTest::gtest GTest::gtest_main
+                        fetrans_compile_options)
+  target_compile_definitions(${name} PRIVATE
+    FETRANS_FIXTURE_DIR="${PROJECT_SOURCE_DIR}/data/fixtures"
+    FETRANS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+endfunction()
+
+file(GLOB FETRANS_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp")
+set(FETRANS_TEST_AREAS "")
+foreach(test_file ${FETRANS_UNIT_TESTS})
+  get_filename_component(stem "${test_file}" NAME_WE)
+  string(REGEX REPLACE "_.*$" "" area "${stem}")
+  list(APPEND FETRANS_TEST_AREAS ${area})
+  list(APPEND FETRANS_TESTS_OF_${area} "${test_file}")
+endforeach()
+list(REMOVE_DUPLICATES FETRANS_TEST_AREAS)
+foreach(area ${FETRANS_TEST_AREAS})
+  fetrans_add_test_binary(fetrans_${area}_tests ${FETRANS_TESTS_OF_${area}})
+endforeach()
+
+file(GLOB FETRANS_INTEGRATION_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp")
+if(FETRANS_INTEGRATION_TESTS)
+  fetrans_add_test_binary(fetrans_integration_tests ${FETRANS_INTEGRATION_TESTS})
+endif()
 
 if(FETRANS_BUILD_CLI)
   add_subdirectory(cli)
