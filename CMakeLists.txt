@@ -54,10 +54,17 @@ target_link_libraries(fetrans_io PUBLIC fetrans_headers)
 target_link_libraries(fetrans_io PRIVATE $<BUILD_INTERFACE:fetrans_compile_options>)
 
 if(FETRANS_BUILD_CLI)
+  # The subcommands go into a static library so that tests can link them; main.cpp alone
+  # makes the executable.
   file(GLOB FETRANS_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tools/fetrans/*.cpp")
-  add_executable(fetrans_cli ${FETRANS_CLI_SOURCES})
+  list(REMOVE_ITEM FETRANS_CLI_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/tools/fetrans/main.cpp")
+  add_library(fetrans_cli_commands STATIC ${FETRANS_CLI_SOURCES})
+  target_include_directories(fetrans_cli_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/tools/fetrans")
+  target_link_libraries(fetrans_cli_commands PUBLIC fetrans_io CLI11::CLI11
+                        PRIVATE fetrans_compile_options)
+  add_executable(fetrans_cli "${CMAKE_CURRENT_SOURCE_DIR}/tools/fetrans/main.cpp")
   set_target_properties(fetrans_cli PROPERTIES OUTPUT_NAME fetrans)
-  target_link_libraries(fetrans_cli PRIVATE fetrans_io CLI11::CLI11 fetrans_compile_options)
+  target_link_libraries(fetrans_cli PRIVATE fetrans_cli_commands fetrans_compile_options)
 endif()
 
 if(FETRANS_BUILD_PYTHON)

@@ -26,6 +26,10 @@ list(REMOVE_DUPLICATES FETRANS_TEST_AREAS)
 foreach(area ${FETRANS_TEST_AREAS})
   fetrans_add_test_binary(fetrans_${area}_tests ${FETRANS_TESTS_OF_${area}})
 endforeach()
+# Tests of the command-line layer (tests/unit/cli_*_test.cpp) link the subcommands.
+if(TARGET fetrans_cli_tests)
+  target_link_libraries(fetrans_cli_tests PRIVATE fetrans_cli_commands)
+endif()
 
 file(GLOB FETRANS_INTEGRATION_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp")
 if(FETRANS_INTEGRATION_TESTS)

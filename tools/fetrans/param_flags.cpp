@@ -1,0 +1,114 @@
+#include "param_flags.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace fetrans::cli {
+
+namespace {
+
+const char* type_label(ParamKind kind) {
+  switch (kind) {
+    case ParamKind::Bool: return "";
+    case ParamKind::Integer: return "INT";
+    case ParamKind::Real: return "FLOAT";
+    case ParamKind::Text: return "TEXT";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ParamFlags::flag_name(const std::string& param_name) {
+  std::string flag = "--" + param_name;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
+void ParamFlags::add_entry(CLI::App* cmd, ParamEntry entry, const std::string& group) {
+  std::string help = entry.description + " [default: " + entry.default_text;
+  if (!entry.range_text.empty()) help += "; " + entry.range_text;
+  help += "]";
+  const std::string name = entry.name;
+  const std::string flag = flag_name(name);
+  CLI::Option* option;
+  if (entry.kind == ParamKind::Bool) {
+    const std::string negated = "--no-" + flag.substr(2);
+    option = cmd->add_flag_function(
+        flag + ",!" + negated,
+        [this, name](std::int64_t count) { given_.emplace_back(name, count > 0 ? "true" : "false"); },
+        help);
+  } else {
+    option = cmd->add_option_function<std::string>(
+        flag, [this, name](const std::string& text) { given_.emplace_back(name, text); }, help);
+    option->type_name(type_label(entry.kind));
+  }
+  option->group(group);
+  entries_.push_back(std::move(entry));
+}
+
+void ParamFlags::add_config_option(CLI::App* cmd) {
+  cmd->add_option("--config", config_path_,
+                  "JSON file of parameter values (flags on the command line override it)")
+      ->type_name("FILE.json");
+}
+
+ParamEntry* ParamFlags::find(const std::string& name) {
+  for (auto& entry : entries_)
+    if (entry.name == name) return &entry;
+  return nullptr;
+}
+
+void ParamFlags::apply() {
+  if (!config_path_.empty()) {
+    const auto config = read_json_file(config_path_);
+    if (!config.is_object())
+      throw InvalidArgument(config_path_ + ": expected a JSON object of parameters, got " +
+                            config.dump());
+    for (auto it = config.begin(); it != config.end(); ++it) {
+      ParamEntry* entry = find(it.key());
+      if (!entry)
+        throw InvalidArgument(config_path_ + ": unknown parameter '" + it.key() +
+                              "' for this command");
+      try {
+        entry->set_json(*it);
+      } catch (const InvalidArgument& e) {
+        throw InvalidArgument(config_path_ + ": " + e.what());
+      }
+    }
+  }
+  for (const auto& [name, text] : given_) {
+    try {
+      find(name)->set_text(text);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument(flag_name(name) + ": " + e.what());
+    }
+  }
+}
+
+nlohmann::ordered_json ParamFlags::effective() const {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& entry : entries_) j[entry.name] = entry.get_json();
+  return j;
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path, std::string("cannot open: ") + std::strerror(errno));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // Byte offsets are 1-based in nlohmann's errors; report the line a user can find.
+    const auto upto = std::min<std::size_t>(e.byte, text.size());
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(upto), '\n');
+    throw ParseError(path, ParseError::Line{line}, "invalid JSON");
+  }
+}
+
+}  // namespace fetrans::cli
