@@ -13,9 +13,17 @@ function(fetrans_require package debian pypi)
   endif()
 endfunction()
 
-# PyPI's cmeel packages (cmeel-eigen) install CMake configs under site-packages/cmeel.prefix.
-if(DEFINED ENV{FETRANS_EXTRA_PREFIX})
-  list(APPEND CMAKE_PREFIX_PATH "$ENV{FETRANS_EXTRA_PREFIX}")
+if(FETRANS_BUILD_PYTHON)
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+  if(NOT Python_FOUND)
+    message(FATAL_ERROR "fetrans: Python 3 headers not found: apt-get install python3-dev")
+  endif()
+  # PyPI's cmeel-eigen installs Eigen's CMake config under <site-packages>/cmeel.prefix: look
+  # there too, after the system's Eigen, so that pip install works without libeigen3-dev.
+  execute_process(COMMAND "${Python_EXECUTABLE}" -c
+                  "import os, sys; print(';'.join(p + '/cmeel.prefix' for p in sys.path if os.path.isdir(p + '/cmeel.prefix')))"
+                  OUTPUT_VARIABLE _fetrans_cmeel_prefixes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  list(APPEND CMAKE_PREFIX_PATH ${_fetrans_cmeel_prefixes})
 endif()
 
 fetrans_require(Eigen3 libeigen3-dev cmeel-eigen 3.4 NO_MODULE)
@@ -30,10 +38,6 @@ if(FETRANS_BUILD_TESTS)
   fetrans_require(GTest libgtest-dev "" 1.10)
 endif()
 if(FETRANS_BUILD_PYTHON)
-  find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
-  if(NOT Python_FOUND)
-    message(FATAL_ERROR "fetrans: Python 3 headers not found: apt-get install python3-dev")
-  endif()
   # Prefer the pybind11 of the Python that builds the module (pip's build environment).
   execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir
                   OUTPUT_VARIABLE _fetrans_pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE

@@ -49,3 +49,10 @@ add_test(NAME install.find_package_consumer
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake")
 set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 300)
+
+# A missing dependency stops configuration with one line naming the package to install.
+add_test(NAME cmake.missing_dependency_is_named
+         COMMAND "${CMAKE_COMMAND}" -S "${PROJECT_SOURCE_DIR}" -B "${CMAKE_CURRENT_BINARY_DIR}/missing-dep"
+                 -G "${CMAKE_GENERATOR}" -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON -DFETRANS_BUILD_TESTS=OFF)
+set_tests_properties(cmake.missing_dependency_is_named PROPERTIES
+  PASS_REGULAR_EXPRESSION "fetrans: CLI11 2\\.1 not found: apt-get install libcli11-dev")
