@@ -11,9 +11,12 @@ from ._core import (
     NumericalError,
     ParseError,
     ShapeError,
+    SplitParams,
     __version__,
     available_threads,
     has_openmp,
+    random_splits,
+    rms_marker_error,
 )
 
 __all__ = [
@@ -23,7 +26,10 @@ __all__ = [
     "NumericalError",
     "ParseError",
     "ShapeError",
+    "SplitParams",
     "__version__",
     "available_threads",
     "has_openmp",
+    "random_splits",
+    "rms_marker_error",
 ]

@@ -4,4 +4,5 @@
 PYBIND11_MODULE(_core, m) {
   m.doc() = "fetrans native core (use the fetrans package, not this module directly)";
   fetrans::python::bind_core(m);
+  fetrans::python::bind_eval(m);
 }
