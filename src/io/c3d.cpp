@@ -315,6 +315,32 @@ double automatic_scale(const MotionClip& clip, const MatrixXf& residuals) {
   return scale > 0.0 ? scale : 0.1;  // an all-zero clip: any scale works
 }
 
+// Readers such as ezc3d need these to lay out and scale analog samples; files read from disk
+// have them, clips built in memory may not.
+void add_missing_analog_parameters(C3dParameters& parameters, Index channels, double rate) {
+  const auto n = static_cast<std::size_t>(channels);
+  if (!parameters.find("ANALOG", "RATE"))
+    parameters.set("ANALOG", C3dParameter::floats("RATE", {static_cast<float>(rate)}, true));
+  if (!parameters.find("ANALOG", "GEN_SCALE"))
+    parameters.set("ANALOG", C3dParameter::floats("GEN_SCALE", {1.0f}, true));
+  if (!parameters.find("ANALOG", "SCALE"))
+    parameters.set("ANALOG", C3dParameter::floats("SCALE", std::vector<float>(n, 1.0f), false));
+  if (!parameters.find("ANALOG", "OFFSET"))
+    parameters.set("ANALOG", C3dParameter::int16s("OFFSET", std::vector<int>(n, 0), false));
+  if (!parameters.find("ANALOG", "LABELS")) {
+    std::vector<std::string> labels;
+    for (std::size_t k = 0; k < n; ++k) labels.push_back("A" + std::to_string(k + 1));
+    auto p = C3dParameter::text("LABELS", labels);
+    p.dims = {p.dims[0], static_cast<int>(n)};
+    parameters.set("ANALOG", std::move(p));
+  }
+  if (!parameters.find("ANALOG", "UNITS")) {
+    auto p = C3dParameter::text("UNITS", std::vector<std::string>(n, "V"));
+    p.dims = {1, static_cast<int>(n)};
+    parameters.set("ANALOG", std::move(p));
+  }
+}
+
 std::vector<std::string> chunk(const std::vector<std::string>& all, std::size_t from) {
   const std::size_t to = std::min(all.size(), from + 255);
   return std::vector<std::string>(all.begin() + from, all.begin() + to);
@@ -393,9 +419,7 @@ std::string encode(const MotionClip& clip, const C3dFile& file, const C3dWriteOp
                        std::to_string(channels) + ") channels; clear it to drop it");
     analog_per_frame = file.analog.cols();
     analog_samples = analog_per_frame / channels;
-    if (!parameters.find("ANALOG", "RATE"))  // readers need it to lay out the samples
-      parameters.set("ANALOG", C3dParameter::floats("RATE", {static_cast<float>(clip.fps * analog_samples)},
-                                                    true, "Analog sample rate"));
+    add_missing_analog_parameters(parameters, channels, clip.fps * analog_samples);
     if (!is_float) {
       const float lo = file.analog.minCoeff(), hi = file.analog.maxCoeff();
       if (lo < -32768.0f || hi > 32767.0f)
