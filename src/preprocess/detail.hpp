@@ -1,0 +1,31 @@
+#pragma once
+// Helpers shared by the preprocessing sources (not installed): take names for messages and
+// matrices in JSON.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "fetrans/core/types.hpp"
+#include "fetrans/io/motion_clip.hpp"
+
+namespace fetrans::preprocess_detail {
+
+/// "take 'path'" (or "an unnamed take") for error messages.
+inline std::string take_name(const MotionClip& clip) {
+  return clip.source.empty() ? std::string("an unnamed take") : "take '" + clip.source + "'";
+}
+
+/// {"rows": r, "cols": c, "data": [row-major values]}; values must be finite.
+nlohmann::ordered_json matrix_to_json(const Eigen::Ref<const MatrixXd>& M);
+/// The inverse of matrix_to_json; `what` names the field in errors.
+MatrixXd matrix_from_json(const nlohmann::json& j, const std::string& what);
+VectorXd vector_from_json(const nlohmann::json& j, const std::string& what);
+RowVectorXd row_vector_from_json(const nlohmann::json& j, const std::string& what);
+
+/// j[key], or an InvalidArgument naming `owner` and the key when absent.
+const nlohmann::json& required(const nlohmann::json& j, const char* key, const std::string& owner);
+
+/// The shortest text that reads back as the same double ("100", "0.1").
+std::string format_number(double value);
+}  // namespace fetrans::preprocess_detail
