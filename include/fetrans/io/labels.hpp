@@ -27,4 +27,21 @@ struct LabelTier {
   std::vector<LabelInterval> intervals;
 };
 
+/// True for the labels aligners give to silence and unknown words: "", "sil", "sp", "spn"
+/// (case-insensitive, surrounding spaces ignored).
+bool is_silence_label(const std::string& label);
+
+/// The track without its silence intervals (is_silence_label).
+PhonemeTrack without_silence(const PhonemeTrack& track);
+
+/// An ARPAbet phone without its stress digit: "AH0" -> "AH", "IY1" -> "IY"; others unchanged.
+std::string strip_stress(const std::string& phone);
+
+/// The track with strip_stress() applied to every label.
+PhonemeTrack with_stress_stripped(const PhonemeTrack& track);
+
+/// Throws ParseError naming track.source when the track ends after `duration_s` (the length
+/// of the motion it labels) by more than `tolerance_s` seconds.
+void check_track_fits(const PhonemeTrack& track, double duration_s, double tolerance_s);
+
 }  // namespace fetrans

@@ -1,0 +1,37 @@
+#pragma once
+// Internal to the text readers (TextGrid, .lab, TRC, CSV): encoding detection, line splitting,
+// strict number parsing, and shortest round-trip number formatting.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fetrans::text_detail {
+
+/// The text as UTF-8 without a byte order mark: UTF-8 (BOM optional) is checked and passed
+/// through, UTF-16 LE / BE with a BOM converted. Throws ParseError naming `source` and the line
+/// of the first invalid sequence.
+std::string to_utf8(const std::string& bytes, const std::string& source);
+
+/// The lines of `text` (LF, CRLF or CR endings), without their endings.
+std::vector<std::string_view> split_lines(std::string_view text);
+
+/// `text` without leading and trailing spaces, tabs, CR and LF.
+std::string_view trim(std::string_view text);
+
+/// Parses all of `text` (trimmed) as a finite double; false when it is not one (including NaN
+/// and infinities, which callers report as errors).
+bool parse_double(std::string_view text, double& out);
+
+/// Whether `text` (trimmed) spells NaN or an infinity, so that errors can say so.
+bool is_non_finite_spelling(std::string_view text);
+
+/// Shortest decimal that reads back as the same double ("0.1", "1e-07", "2").
+std::string format_double(double value);
+
+/// Fields of one delimited line (no quoting: TRC, CSV of numbers, whitespace-separated .lab
+/// lines when delimiter is ' ', which also splits on tabs and collapses runs).
+std::vector<std::string_view> split_fields(std::string_view line, char delimiter);
+
+}  // namespace fetrans::text_detail
