@@ -1,0 +1,368 @@
+#pragma once
+/// @file cd_trainer_impl.hpp
+/// Bodies of cd_trainer.hpp's templates.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "fetrans/core/errors.hpp"
+#include "fetrans/core/parallel.hpp"
+
+namespace fetrans {
+
+namespace detail {
+
+/// Stream tags: the first identifier of every RandomStream the trainer opens.
+enum CdStreamTag : std::uint64_t { kCdInit = 1, kCdSplit = 2, kCdShuffle = 3, kCdRow = 4 };
+
+/// Calls body(i) for i in [0, count) on `threads` threads (static schedule), rethrowing the first
+/// exception after the loop. Even a one-thread run happens inside a parallel region whose
+/// nthreads-var is 1: Eigen would otherwise split a chunk's products over all cores when
+/// threads == 1 but not inside a team, and its GEMM partition, hence its rounding, would then
+/// depend on the thread count.
+template <class Body>
+void for_each_chunk(Index count, int threads, Body&& body) {
+#if defined(_OPENMP)
+  std::exception_ptr error;
+#pragma omp parallel num_threads(threads)
+  {
+    omp_set_num_threads(1);
+#pragma omp for schedule(static)
+    for (Index i = 0; i < count; ++i) {
+      try {
+        body(i);
+      } catch (...) {
+#pragma omp critical(fetrans_for_each_chunk)
+        if (!error) error = std::current_exception();
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
+#else
+  (void)threads;
+  for (Index i = 0; i < count; ++i) body(i);
+#endif
+}
+
+/// Everything one chunk of a minibatch needs, allocated once per training run.
+template <class Scalar>
+struct CdChunk {
+  Matrix<Scalar> O, X, hat, h_pos, h_sample, o_neg, h_neg, delta;
+  std::vector<RandomStream> streams;
+  IotrbmGradient<Scalar> grad;
+  double squared_error = 0.0;
+};
+
+/// One CD-k pass over `count` frames (MODEL.md section 2, steps 1-5), leaving the summed
+/// statistics in chunk.grad and Σ‖O − O⁻‖² in chunk.squared_error.
+/// @param first_row  the chunk's first row in the minibatch (keys the rows' random streams)
+template <class Scalar>
+void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const SequenceSet<Scalar>& data,
+              const FrameIndex* frames, Index count, std::uint64_t epoch, std::uint64_t batch,
+              Index first_row, CdChunk<Scalar>& ws) {
+  const Index no = model.output_dims(), nh = model.hidden_units();
+  const Index noisy_cols = model.output_order() * no;
+  gather_frames(data, frames, count, model.input_order(), model.output_order(), ws.O, ws.X);
+  ws.streams.clear();
+  const auto seed = static_cast<std::uint64_t>(params.seed);
+  for (Index i = 0; i < count; ++i)
+    ws.streams.emplace_back(seed, std::initializer_list<std::uint64_t>{
+                                      kCdRow, epoch, batch, static_cast<std::uint64_t>(first_row + i)});
+  // 1. Noise on the output history only; the same noisy X serves both phases.
+  if (params.history_noise > 0)
+    for (Index i = 0; i < count; ++i)
+      for (Index j = 0; j < noisy_cols; ++j)
+        ws.X(i, j) += static_cast<Scalar>(params.history_noise * ws.streams[i].normal());
+  // 2. [Ĉ | D̂] = [c | d] + X Aᵀ.
+  ws.hat.resize(count, no + nh);
+  ws.hat.noalias() = ws.X * model.directed().transpose();
+  ws.hat.rowwise() += model.biases().transpose();
+  const auto chat = ws.hat.leftCols(no);
+  const auto dhat = ws.hat.rightCols(nh);
+  // 3. Positive phase.
+  ws.h_pos = dhat;
+  ws.h_pos.noalias() += ws.O * model.W();
+  sigmoid_in_place(ws.h_pos);
+  sample_bernoulli(ws.h_pos, ws.streams.data(), ws.h_sample);
+  // 4. k steps with the Gaussian mean as the reconstruction.
+  for (int step = 1; step <= params.cd_steps; ++step) {
+    ws.o_neg = chat;
+    ws.o_neg.noalias() += ws.h_sample * model.W().transpose();
+    ws.h_neg = dhat;
+    ws.h_neg.noalias() += ws.o_neg * model.W();
+    sigmoid_in_place(ws.h_neg);
+    if (step < params.cd_steps) sample_bernoulli(ws.h_neg, ws.streams.data(), ws.h_sample);
+  }
+  // 5. Sums of the statistics (divided by the batch size by the caller).
+  ws.delta.resize(count, no + nh);
+  ws.delta.leftCols(no) = ws.O - ws.o_neg;
+  ws.delta.rightCols(nh) = ws.h_pos - ws.h_neg;
+  ws.grad.W.noalias() = ws.O.transpose() * ws.h_pos;
+  ws.grad.W.noalias() -= ws.o_neg.transpose() * ws.h_neg;
+  ws.grad.A.noalias() = ws.delta.transpose() * ws.X;
+  ws.grad.b = ws.delta.colwise().sum().transpose();
+  ws.squared_error = static_cast<double>(ws.delta.leftCols(no).squaredNorm());
+}
+
+/// RMS over frames and dimensions of the one-step, teacher-forced, mean-field prediction:
+/// v = o_{t-1} (ĉ when M = 0), then `steps` times p = sigmoid(d̂ + Wᵀv), v = ĉ + W p.
+template <class Scalar>
+double validation_rms(const Iotrbm<Scalar>& model, const SequenceSet<Scalar>& data,
+                      const std::vector<FrameIndex>& frames, int steps) {
+  const Index no = model.output_dims(), nh = model.hidden_units();
+  constexpr Index kBlock = 4096;
+  Matrix<Scalar> O, X, v, p;
+  double sum = 0.0;
+  for (std::size_t begin = 0; begin < frames.size(); begin += kBlock) {
+    const Index count = std::min<Index>(kBlock, static_cast<Index>(frames.size() - begin));
+    gather_frames(data, frames.data() + begin, count, model.input_order(), model.output_order(),
+                  O, X);
+    const Matrix<Scalar> hat = model.dynamic_biases(X);
+    v = model.output_order() > 0 ? Matrix<Scalar>(X.leftCols(no)) : Matrix<Scalar>(hat.leftCols(no));
+    for (int s = 0; s < steps; ++s) {
+      p = hat.rightCols(nh);
+      p.noalias() += v * model.W();
+      sigmoid_in_place(p);
+      v = hat.leftCols(no);
+      v.noalias() += p * model.W().transpose();
+    }
+    sum += static_cast<double>((v - O).squaredNorm());
+  }
+  return std::sqrt(sum / (static_cast<double>(frames.size()) * static_cast<double>(no)));
+}
+
+template <class Scalar>
+void fill_normal(Matrix<Scalar>& m, double scale, RandomStream& rng) {
+  for (Index c = 0; c < m.cols(); ++c)
+    for (Index r = 0; r < m.rows(); ++r) m(r, c) = static_cast<Scalar>(scale * rng.normal());
+}
+
+/// Squared Frobenius norms of W, C, P, D, Q, in that order (for naming a diverging parameter).
+template <class Scalar>
+std::vector<double> weight_norms(const Iotrbm<Scalar>& m) {
+  return {static_cast<double>(m.W().squaredNorm()), static_cast<double>(m.C().squaredNorm()),
+          static_cast<double>(m.P().squaredNorm()), static_cast<double>(m.D().squaredNorm()),
+          static_cast<double>(m.Q().squaredNorm())};
+}
+
+}  // namespace detail
+
+template <class Scalar>
+RidgeFit fit_autoregressive(const SequenceSet<Scalar>& data, const std::vector<FrameIndex>& frames,
+                            int input_order, int output_order, double lambda) {
+  Matrix<Scalar> O, X;
+  gather_frames(data, frames.data(), static_cast<Index>(frames.size()), input_order, output_order,
+                O, X);
+  return fit_ridge(X.template cast<double>(), O.template cast<double>(), lambda);
+}
+
+template <class Scalar>
+void set_autoregressive(Iotrbm<Scalar>& model, const RidgeFit& fit) {
+  if (fit.coefficients.rows() != model.history_dims() ||
+      fit.coefficients.cols() != model.output_dims())
+    throw ShapeError("set_autoregressive: the fit maps " + std::to_string(fit.coefficients.rows()) +
+                     " history columns to " + std::to_string(fit.coefficients.cols()) +
+                     " outputs; the model needs " + std::to_string(model.history_dims()) +
+                     " → " + std::to_string(model.output_dims()));
+  const Index mo = model.C().cols();
+  model.C() = fit.coefficients.topRows(mo).transpose().template cast<Scalar>();
+  model.P() = fit.coefficients.bottomRows(model.P().cols()).transpose().template cast<Scalar>();
+  model.c() = fit.intercept.transpose().template cast<Scalar>();
+}
+
+template <class Scalar>
+CdTrainer<Scalar>::CdTrainer(const IotrbmParams& model_params, const CdParams& params)
+    : model_params_(model_params), params_(params) {
+  validate(model_params_);
+  validate(params_);
+}
+
+template <class Scalar>
+TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
+                                                const ProgressCallback& progress) const {
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  const CdParams& cp = params_;
+  const int n_in = model_params_.input_order, m_out = model_params_.output_order;
+  const auto seed = static_cast<std::uint64_t>(cp.seed);
+  const int threads = resolve_threads(cp.threads);
+
+  // Hold out whole sequences, chosen by a seeded shuffle.
+  std::vector<Index> order(static_cast<std::size_t>(data.size()));
+  for (Index n = 0; n < data.size(); ++n) order[static_cast<std::size_t>(n)] = n;
+  Index n_val = 0;
+  if (cp.validation_fraction > 0) {
+    if (data.size() < 2)
+      throw InvalidArgument("CdTrainer::train: validation_fraction (" +
+                            std::to_string(cp.validation_fraction) +
+                            ") needs at least 2 sequences, the data has " +
+                            std::to_string(data.size()) + "; set it to 0");
+    n_val = std::clamp<Index>(
+        static_cast<Index>(std::lround(cp.validation_fraction * static_cast<double>(data.size()))),
+        1, data.size() - 1);
+    RandomStream rng(seed, {detail::kCdSplit});
+    for (std::size_t i = order.size() - 1; i > 0; --i)
+      std::swap(order[i], order[static_cast<std::size_t>(rng.below(i + 1))]);
+  }
+  std::vector<Index> val_seqs(order.begin(), order.begin() + n_val);
+  std::vector<Index> train_seqs(order.begin() + n_val, order.end());
+  std::sort(val_seqs.begin(), val_seqs.end());
+  std::sort(train_seqs.begin(), train_seqs.end());
+  const std::vector<FrameIndex> train_frames = valid_frames(data, n_in, m_out, train_seqs);
+  const std::vector<FrameIndex> val_frames = valid_frames(data, n_in, m_out, val_seqs);
+  const Index t0 = first_valid_time(n_in, m_out);
+  if (train_frames.empty())
+    throw InvalidArgument("CdTrainer::train: no training frames: every training sequence has at "
+                          "most max(M, N-1) = " + std::to_string(t0) + " frames");
+  const bool validating = !val_frames.empty();
+
+  // Initialisation: small Gaussian weights, slightly negative hidden biases, optionally the AR
+  // ridge solution for C, P and c.
+  Iotrbm<Scalar> model(model_params_, data.input_dims(), data.output_dims());
+  {
+    RandomStream rng(seed, {detail::kCdInit});
+    detail::fill_normal(model.W(), cp.init_scale, rng);
+    detail::fill_normal(model.directed(), cp.init_scale, rng);
+    model.d().setConstant(static_cast<Scalar>(cp.hidden_bias_init));
+  }
+  if (cp.ar_init)
+    set_autoregressive(model, fit_autoregressive(data, train_frames, n_in, m_out, cp.ar_ridge));
+
+  const Index no = model.output_dims(), nh = model.hidden_units(), dx = model.history_dims();
+  const Index batch_rows = std::min<Index>(cp.batch_size, static_cast<Index>(train_frames.size()));
+  // Chunks depend on the batch size only (about 32 rows each), never on the thread count.
+  const Index n_chunks = (batch_rows + 31) / 32;
+  std::vector<detail::CdChunk<Scalar>> chunks(static_cast<std::size_t>(n_chunks));
+  for (auto& ws : chunks) {
+    ws.grad = IotrbmGradient<Scalar>::zeros(no, nh, dx);
+    ws.streams.reserve(static_cast<std::size_t>((batch_rows + n_chunks - 1) / n_chunks));
+  }
+  auto velocity = IotrbmGradient<Scalar>::zeros(no, nh, dx);
+  auto total = IotrbmGradient<Scalar>::zeros(no, nh, dx);
+  // Row-wise step sizes of A = [C P; D Q]: the first No rows are C and P.
+  Vector<Scalar> rate_a(no + nh);
+  rate_a.head(no).setConstant(static_cast<Scalar>(cp.learning_rate_autoregressive));
+  rate_a.tail(nh).setConstant(static_cast<Scalar>(cp.learning_rate));
+  const auto eps = static_cast<Scalar>(cp.learning_rate);
+  const auto decay = static_cast<Scalar>(cp.weight_decay);
+
+  TrainingResult<Scalar> result;
+  result.model = model;
+  double best_val = std::numeric_limits<double>::infinity();
+  double min_error = std::numeric_limits<double>::infinity();
+  int growing = 0;
+  // norms_history[e]: the weight norms before epoch e + 1.
+  std::vector<std::vector<double>> norms_history{detail::weight_norms(model)};
+  std::vector<FrameIndex> shuffled = train_frames;
+  static const char* const kWeightNames[] = {"W", "C", "P", "D", "Q"};
+
+  for (int e = 0; e < cp.epochs; ++e) {
+    const int epoch = e + 1;
+    const auto epoch_id = static_cast<std::uint64_t>(e);
+    shuffled = train_frames;
+    {
+      RandomStream rng(seed, {detail::kCdShuffle, epoch_id});
+      for (std::size_t i = shuffled.size() - 1; i > 0; --i)
+        std::swap(shuffled[i], shuffled[static_cast<std::size_t>(rng.below(i + 1))]);
+    }
+    const Scalar mu = e < cp.momentum_warmup_epochs ? Scalar(0) : static_cast<Scalar>(cp.momentum);
+    double squared_error = 0.0;
+    Index batch = 0;
+    for (std::size_t begin = 0; begin < shuffled.size(); begin += static_cast<std::size_t>(batch_rows), ++batch) {
+      const Index rows = std::min<Index>(batch_rows, static_cast<Index>(shuffled.size() - begin));
+      const Index per_chunk = (rows + n_chunks - 1) / n_chunks;
+      const Index used_chunks = (rows + per_chunk - 1) / per_chunk;
+      detail::for_each_chunk(used_chunks, threads, [&](Index k) {
+        const Index first = k * per_chunk;
+        detail::cd_chunk(model, cp, data, shuffled.data() + begin + first,
+                         std::min(per_chunk, rows - first), epoch_id,
+                         static_cast<std::uint64_t>(batch), first, chunks[static_cast<std::size_t>(k)]);
+      });
+      // Fixed-order reduction.
+      total.set_zero();
+      for (Index k = 0; k < used_chunks; ++k) {
+        total += chunks[static_cast<std::size_t>(k)].grad;
+        squared_error += chunks[static_cast<std::size_t>(k)].squared_error;
+      }
+      // 6. v ← μ v + ε (g − λ θ), θ ← θ + v; no decay on the biases.
+      const Scalar inv_b = Scalar(1) / static_cast<Scalar>(rows);
+      velocity.W = mu * velocity.W + eps * (inv_b * total.W - decay * model.W());
+      velocity.A = mu * velocity.A +
+                   rate_a.asDiagonal() * (inv_b * total.A - decay * model.directed());
+      velocity.b = mu * velocity.b + eps * inv_b * total.b;
+      model.W() += velocity.W;
+      model.directed() += velocity.A;
+      model.biases() += velocity.b;
+      if (const char* bad = model.first_non_finite())
+        throw NumericalError(epoch, bad,
+                             "became non-finite in minibatch " + std::to_string(batch + 1) +
+                                 " (learning rates too large?)");
+    }
+    const double recon = std::sqrt(squared_error / (static_cast<double>(shuffled.size()) *
+                                                    static_cast<double>(no)));
+    result.reconstruction_error.push_back(recon);
+    const bool grew = e > 0 && recon > result.reconstruction_error[static_cast<std::size_t>(e - 1)];
+    growing = grew ? growing + 1 : 0;
+    min_error = std::min(min_error, recon);
+    if (!std::isfinite(recon) || (growing >= cp.divergence_epochs && recon > 2 * min_error)) {
+      // Name the weight matrix whose norm grew the most since the error started growing.
+      const auto& then = norms_history[static_cast<std::size_t>(growing > 0 ? e - growing + 1 : e)];
+      const auto now = detail::weight_norms(model);
+      std::size_t worst = 0;
+      double worst_ratio = -1;
+      for (std::size_t i = 0; i < now.size(); ++i) {
+        const double ratio = now[i] / std::max(then[i], std::numeric_limits<double>::min());
+        if (now[i] > 0 && ratio > worst_ratio) worst_ratio = ratio, worst = i;
+      }
+      const std::string grown = std::string(kWeightNames[worst]) + " grew the most (x" +
+                                std::to_string(std::sqrt(worst_ratio)) +
+                                "); learning rates too large?";
+      if (!std::isfinite(recon))
+        throw NumericalError(epoch, kWeightNames[worst],
+                             "the reconstruction error is not finite; " + grown);
+      throw NumericalError(epoch, kWeightNames[worst],
+                           "the reconstruction error grew for " + std::to_string(growing) +
+                               " epochs to " + std::to_string(recon) + " (minimum " +
+                               std::to_string(min_error) + "); " + grown);
+    }
+    norms_history.push_back(detail::weight_norms(model));
+
+    double val = std::numeric_limits<double>::quiet_NaN();
+    if (validating) {
+      val = detail::validation_rms(model, data, val_frames, cp.validation_steps);
+      result.validation_rms.push_back(val);
+      if (!std::isfinite(val)) throw NumericalError(epoch, "validation RMS", "is not finite");
+    }
+    result.epochs_run = epoch;
+    if (!validating || val < best_val) {
+      best_val = validating ? val : best_val;
+      result.model = model;
+      result.best_epoch = epoch;
+    }
+    if (progress) {
+      TrainingProgress p;
+      p.epoch = epoch;
+      p.epochs = cp.epochs;
+      p.reconstruction_error = recon;
+      p.validation_rms = val;
+      p.elapsed_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+      p.eta_seconds = p.elapsed_seconds / epoch * (cp.epochs - epoch);
+      if (!progress(p)) {
+        result.stop = StopReason::Cancelled;
+        break;
+      }
+    }
+    if (validating && cp.patience > 0 && epoch - result.best_epoch >= cp.patience) {
+      result.stop = StopReason::EarlyStopped;
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace fetrans

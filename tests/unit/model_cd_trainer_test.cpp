@@ -1,0 +1,264 @@
+#include "fetrans/model/cd_trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include "eigen_near.hpp"
+#include "test_support.hpp"
+
+namespace fetrans {
+namespace {
+
+using fetrans::testing::test_seed;
+
+template <class Scalar>
+Matrix<Scalar> random_matrix(Index rows, Index cols, double scale, RandomStream& rng) {
+  Matrix<Scalar> m(rows, cols);
+  for (Index c = 0; c < cols; ++c)
+    for (Index r = 0; r < rows; ++r) m(r, c) = static_cast<Scalar>(scale * rng.normal());
+  return m;
+}
+
+IotrbmParams small_params(int nh, int n, int m) {
+  IotrbmParams p;
+  p.hidden_units = nh;
+  p.input_order = n;
+  p.output_order = m;
+  return p;
+}
+
+/// Smooth unit-variance inputs: s_t = 0.9 s_{t-1} + sqrt(1 - 0.81) ε_t.
+MatrixXd smooth_inputs(Index frames, Index dims, RandomStream& rng) {
+  MatrixXd s(frames, dims);
+  s.row(0) = random_matrix<double>(1, dims, 1.0, rng);
+  for (Index t = 1; t < frames; ++t)
+    s.row(t) = 0.9 * s.row(t - 1) + random_matrix<double>(1, dims, std::sqrt(0.19), rng);
+  return s;
+}
+
+/// A teacher with strongly bimodal outputs (large W) whose hidden units follow the history.
+Iotrbm<double> make_teacher(std::uint64_t seed) {
+  Iotrbm<double> t(small_params(3, 2, 2), 2, 2);
+  RandomStream rng(seed, {11});
+  t.W() = random_matrix<double>(2, 3, 3.0, rng);
+  t.directed() = random_matrix<double>(5, t.history_dims(), 0.25, rng);
+  t.D() *= 3.0;
+  t.Q() *= 3.0;
+  t.biases() = random_matrix<double>(5, 1, 0.5, rng);
+  return t;
+}
+
+/// Sequences drawn exactly from the teacher's conditional, given smooth inputs.
+SequenceSet<double> teacher_sequences(const Iotrbm<double>& teacher, Index count, Index frames,
+                                      std::uint64_t stream) {
+  SequenceSet<double> set(2, 2);
+  RandomStream rng(test_seed(), {12, stream});
+  for (Index n = 0; n < count; ++n) {
+    const MatrixXd s = smooth_inputs(frames, 2, rng);
+    MatrixXd o = random_matrix<double>(frames, 2, 1.0, rng);
+    for (Index t = 2; t < frames; ++t) {
+      RowVectorXd x(teacher.history_dims());
+      write_history_row<double>(o, s, t, 2, 2, x);
+      std::vector<RandomStream> one{RandomStream(test_seed(), {13, stream, static_cast<std::uint64_t>(n),
+                                                               static_cast<std::uint64_t>(t)})};
+      o.row(t) = teacher.sample_exact(x, one);
+    }
+    set.add(s, o);
+  }
+  return set;
+}
+
+double mean_log_likelihood(const Iotrbm<double>& model, const SequenceSet<double>& data) {
+  const auto frames = valid_frames(data, 2, 2);
+  MatrixXd O, X;
+  gather_frames(data, frames.data(), static_cast<Index>(frames.size()), 2, 2, O, X);
+  return model.log_likelihood(O, X).mean();
+}
+
+CdParams quick_params() {
+  CdParams p;
+  p.epochs = 4;
+  p.batch_size = 50;
+  p.learning_rate = 1e-2;
+  p.learning_rate_autoregressive = 1e-3;
+  p.validation_fraction = 0.25;
+  p.seed = static_cast<std::int64_t>(test_seed());
+  p.threads = 1;
+  return p;
+}
+
+// The CD statistics of a chunk are ∇F(O⁻) − ∇F(O) with the chunk's own noisy history, i.e. the
+// finite-difference-checked free-energy gradient (model_iotrbm_test) at the two phases.
+// Tolerance 1e-10: sums of a few dozen products of order one.
+TEST(CdTrainer, ChunkStatisticsAreTheFreeEnergyGradientDifference) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 2, 30, 1);
+  const auto frames = valid_frames(data, 2, 2);
+  for (int k : {1, 3}) {
+    CdParams p = quick_params();
+    p.cd_steps = k;
+    detail::CdChunk<double> ws;
+    ws.grad = IotrbmGradient<double>::zeros(2, 3, teacher.history_dims());
+    detail::cd_chunk(teacher, p, data, frames.data() + 3, 20, 0, 0, 0, ws);
+    const auto pos = teacher.free_energy_gradient(ws.O, ws.X);
+    const auto neg = teacher.free_energy_gradient(ws.o_neg, ws.X);
+    EXPECT_EIGEN_NEAR(ws.grad.W, MatrixXd(neg.W - pos.W), 1e-10);
+    EXPECT_EIGEN_NEAR(ws.grad.A, MatrixXd(neg.A - pos.A), 1e-10);
+    EXPECT_EIGEN_NEAR(ws.grad.b, VectorXd(neg.b - pos.b), 1e-10);
+    // The history carries the noise; the clean targets do not.
+    MatrixXd O, X;
+    gather_frames(data, frames.data() + 3, 20, 2, 2, O, X);
+    EXPECT_EQ(ws.O, O);
+    EXPECT_EQ(ws.X.rightCols(4), X.rightCols(4));  // inputs: no noise
+    const double noise_rms = std::sqrt((ws.X.leftCols(4) - X.leftCols(4)).squaredNorm() / 80.0);
+    EXPECT_NEAR(noise_rms, 0.1, 0.03);  // σ = 0.1 over 80 draws: ±3 standard errors
+  }
+}
+
+TEST(CdTrainer, BitForBitRepeatableAndIndependentOfThreadCount) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 6, 80, 2);
+  CdParams p = quick_params();
+  p.threads = 1;
+  const auto a = CdTrainer<double>(small_params(4, 2, 2), p).train(data);
+  const auto b = CdTrainer<double>(small_params(4, 2, 2), p).train(data);
+  EXPECT_EQ(a.model.to_json().dump(), b.model.to_json().dump());
+  p.threads = 2;
+  const auto c = CdTrainer<double>(small_params(4, 2, 2), p).train(data);
+  // The design makes 1 and 2 threads bit-identical (fixed chunks, fixed-order sums, keyed
+  // streams); the bound is 1e-9 relative, tested as equality of the saved weights.
+  EXPECT_EQ(a.model.to_json().dump(), c.model.to_json().dump());
+  EXPECT_EQ(a.reconstruction_error, c.reconstruction_error);
+  // Another seed trains another model.
+  p.seed += 1;
+  const auto d = CdTrainer<double>(small_params(4, 2, 2), p).train(data);
+  EXPECT_NE(a.model.to_json().dump(), d.model.to_json().dump());
+}
+
+TEST(CdTrainer, FloatTrainingMatchesDoubleClosely) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 4, 60, 3);
+  SequenceSet<float> data_f(2, 2);
+  for (Index n = 0; n < data.size(); ++n)
+    data_f.add(data.input(n).cast<float>(), data.output(n).cast<float>());
+  CdParams p = quick_params();
+  const auto d = CdTrainer<double>(small_params(3, 2, 2), p).train(data);
+  const auto f = CdTrainer<float>(small_params(3, 2, 2), p).train(data_f);
+  // Same random draws; float rounding (~1e-7) may flip a rare Bernoulli draw, so compare loosely.
+  EXPECT_EIGEN_NEAR(f.model.W().cast<double>(), d.model.W(), 2e-2);
+}
+
+// A student trained by CD on the teacher's sequences approaches the teacher's exact held-out
+// conditional log-likelihood. The teacher (fixed weights, seed 7, strongly multimodal: W of
+// scale 3) scores about -3.0 nats per frame (2-D outputs), the untrained student (its initial
+// AR Gaussian, W = 0) about -4.4; the student (6 hidden units for the teacher's 3, CD-5) reaches
+// about -3.2 over test seeds 1-5. Margins: within 0.3 nats of the teacher, and at least 75% of
+// the way from the untrained student to the teacher. CD's own bias is about 0.04 nats here (a
+// student started at the teacher's weights drifts that far); the rest is the optimisation.
+TEST(CdTrainer, StudentApproachesTeacherLikelihood) {
+  const auto teacher = make_teacher(7);
+  const auto train = teacher_sequences(teacher, 30, 100, 4);
+  const auto held_out = teacher_sequences(teacher, 10, 100, 5);
+  CdParams p;
+  p.epochs = 60;
+  p.batch_size = 50;
+  p.cd_steps = 5;
+  p.learning_rate = 1e-2;
+  p.learning_rate_autoregressive = 1e-3;
+  p.weight_decay = 1e-4;
+  p.validation_fraction = 0;
+  p.threads = 1;
+  p.seed = static_cast<std::int64_t>(test_seed());
+  const auto trained = CdTrainer<double>(small_params(6, 2, 2), p).train(train);
+  Iotrbm<double> untrained(small_params(6, 2, 2), 2, 2);
+  set_autoregressive(untrained, fit_autoregressive(train, valid_frames(train, 2, 2), 2, 2, 1.0));
+  const double ll_teacher = mean_log_likelihood(teacher, held_out);
+  const double ll_student = mean_log_likelihood(trained.model, held_out);
+  const double ll_untrained = mean_log_likelihood(untrained, held_out);
+  std::cout << "held-out log-likelihood per frame: teacher " << ll_teacher << ", student "
+            << ll_student << ", untrained " << ll_untrained << "\n";
+  EXPECT_GT(ll_student, ll_teacher - 0.3);
+  EXPECT_GT(ll_student - ll_untrained, 0.75 * (ll_teacher - ll_untrained));
+}
+
+TEST(CdTrainer, ArInitialisationWithZeroWPredictsLikeArRidge) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 5, 60, 6);
+  const auto frames = valid_frames(data, 2, 2);
+  const RidgeFit fit = fit_autoregressive(data, frames, 2, 2, 0.5);
+  Iotrbm<double> model(small_params(3, 2, 2), 2, 2);
+  set_autoregressive(model, fit);
+  MatrixXd O, X;
+  gather_frames(data, frames.data(), static_cast<Index>(frames.size()), 2, 2, O, X);
+  // With W = 0 the conditional mean is ĉ, whatever the hidden units do. 1e-12: same sums.
+  const MatrixXd chat = model.dynamic_biases(X).leftCols(2);
+  EXPECT_EIGEN_NEAR(chat, fit.predict(X), 1e-12);
+  const MatrixXd mean = model.output_means(MatrixXd::Constant(X.rows(), 3, 0.5), chat);
+  EXPECT_EIGEN_NEAR(mean, fit.predict(X), 1e-12);
+}
+
+TEST(CdTrainer, DivergingLearningRateRaisesNumericalErrorWithTheEpoch) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 4, 60, 7);
+  CdParams p = quick_params();
+  p.epochs = 200;
+  p.learning_rate = 50;
+  p.learning_rate_autoregressive = 50;
+  try {
+    CdTrainer<double>(small_params(3, 2, 2), p).train(data);
+    FAIL() << "no error";
+  } catch (const NumericalError& e) {
+    ASSERT_TRUE(e.epoch().has_value());
+    EXPECT_GE(*e.epoch(), 1);
+    EXPECT_NE(std::string(e.what()).find("epoch " + std::to_string(*e.epoch())),
+              std::string::npos);
+    EXPECT_FALSE(e.quantity().empty());
+  }
+}
+
+TEST(CdTrainer, ProgressCallbackReportsAndCancels) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 4, 60, 8);
+  CdParams p = quick_params();
+  p.epochs = 10;
+  std::vector<TrainingProgress> seen;
+  const auto result = CdTrainer<double>(small_params(3, 2, 2), p)
+                          .train(data, [&](const TrainingProgress& progress) {
+                            seen.push_back(progress);
+                            return progress.epoch < 3;
+                          });
+  EXPECT_EQ(result.stop, StopReason::Cancelled);
+  EXPECT_EQ(result.epochs_run, 3);
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[2].epoch, 3);
+  EXPECT_EQ(seen[2].epochs, 10);
+  EXPECT_TRUE(std::isfinite(seen[2].validation_rms));
+  EXPECT_GT(seen[2].reconstruction_error, 0.0);
+  EXPECT_GE(seen[2].eta_seconds, 0.0);
+  EXPECT_EQ(result.validation_rms.size(), 3u);
+  EXPECT_GE(result.best_epoch, 1);
+  EXPECT_LE(result.best_epoch, 3);
+}
+
+TEST(CdTrainer, RejectsDataWithoutTrainingFrames) {
+  SequenceSet<double> data(1, 1);
+  data.add(MatrixXd::Zero(2, 1), MatrixXd::Zero(2, 1));
+  CdParams p = quick_params();
+  p.validation_fraction = 0;
+  EXPECT_THROW(CdTrainer<double>(small_params(3, 2, 2), p).train(data), InvalidArgument);
+  p.validation_fraction = 0.5;
+  try {
+    CdTrainer<double>(small_params(3, 2, 2), p).train(data);
+    FAIL() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("validation_fraction"), std::string::npos);
+  }
+  p.batch_size = 0;
+  EXPECT_THROW(CdTrainer<double>(small_params(3, 2, 2), p), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace fetrans
