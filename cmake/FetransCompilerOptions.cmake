@@ -4,6 +4,10 @@ add_library(fetrans_compile_options INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(fetrans_compile_options INTERFACE -Wall -Wextra -Wpedantic)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # gcc 12 reports false "may be used uninitialized" inside Eigen's AVX-512 kernels.
+  target_compile_options(fetrans_compile_options INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 if(FETRANS_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # The whole build shares one instruction set, so that Eigen's kernels and results agree
