@@ -1,6 +1,7 @@
 #include "fetrans/baselines/sequence_model.hpp"
 
 #include "fetrans/baselines/linear.hpp"
+#include "fetrans/baselines/mlp.hpp"
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/json.hpp"
 
@@ -39,6 +40,7 @@ std::unique_ptr<SequenceModel> sequence_model_from_json(const nlohmann::json& j)
   const auto name = kind.get<std::string>();
   if (name == "lr") return std::make_unique<LrModel>(LrModel::from_json(j));
   if (name == "ar") return std::make_unique<ArModel>(ArModel::from_json(j));
+  if (name == "mlp") return std::make_unique<MlpModel>(MlpModel::from_json(j));
   throw InvalidArgument("model: unknown kind '" + name + "'");
 }
 
