@@ -3,12 +3,12 @@
 #include "fetrans/io/c3d.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
 
 #include "c3d_detail.hpp"
+#include "text_util.hpp"
 #include "fetrans/io/atomic_file.hpp"
 
 namespace fetrans {
@@ -21,29 +21,6 @@ namespace {
 
 constexpr std::int64_t kBlock = 512;
 constexpr std::uint8_t kKey = 0x50;
-
-std::string lower_trimmed(std::string s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  std::size_t start = 0;
-  while (start < s.size() && std::isspace(static_cast<unsigned char>(s[start]))) ++start;
-  s = s.substr(start);
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-/// Millimetres per unit of POINT:UNITS, or 0 when unknown.
-double millimetres_per(const std::string& units) {
-  const std::string u = lower_trimmed(units);
-  if (u.empty() || u == "mm" || u == "millimeter" || u == "millimeters" || u == "millimetre" ||
-      u == "millimetres")
-    return 1.0;
-  if (u == "cm" || u == "centimeter" || u == "centimeters" || u == "centimetre" ||
-      u == "centimetres")
-    return 10.0;
-  if (u == "m" || u == "meter" || u == "meters" || u == "metre" || u == "metres") return 1000.0;
-  if (u == "in" || u == "inch" || u == "inches") return 25.4;
-  return 0.0;
-}
 
 /// Where the point data is and how it is laid out, from the header and the parameters.
 struct Layout {
@@ -165,7 +142,7 @@ Parsed parse_structure(Bytes& bytes, const C3dReadOptions& options) {
   if (const auto* units = parsed.parameters.find("POINT", "UNITS")) {
     const auto text = units->type == C3dType::Char ? units->strings() : std::vector<std::string>{};
     const std::string u = text.empty() ? std::string() : text[0];
-    L.to_mm = millimetres_per(u);
+    L.to_mm = text_detail::millimetres_per_unit(u);
     if (L.to_mm == 0.0 || units->type != C3dType::Char)
       throw ParseError(path, ParseError::ByteOffset{offset_of(parsed, "POINT", "UNITS")},
                        "unknown POINT:UNITS '" + u + "', expected mm, cm, m or in");

@@ -1,10 +1,9 @@
 #include "text_util.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <system_error>
 
 #include "fetrans/core/errors.hpp"
 
@@ -115,14 +114,12 @@ std::string_view trim(std::string_view text) {
 
 bool parse_double(std::string_view text, double& out) {
   text = trim(text);
-  if (text.empty() || text.size() > 64) return false;
-  char buffer[65];
-  std::memcpy(buffer, text.data(), text.size());
-  buffer[text.size()] = '\0';
-  // strtod accepts "nan" and "inf": both are refused below; a leading '+' is accepted.
-  char* end = nullptr;
-  const double v = std::strtod(buffer, &end);
-  if (end != buffer + text.size() || !std::isfinite(v)) return false;
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars refuses '+'
+  if (text.empty()) return false;
+  double v = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  // from_chars reads "nan" and "inf": both are refused here, callers report them.
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return false;
   out = v;
   return true;
 }
@@ -137,11 +134,14 @@ bool is_non_finite_spelling(std::string_view text) {
 
 std::string format_double(double value) {
   char buffer[32];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+void append_double(std::string& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
 }
 
 std::vector<std::string_view> split_fields(std::string_view line, char delimiter) {
@@ -165,6 +165,20 @@ std::vector<std::string_view> split_fields(std::string_view line, char delimiter
     }
   }
   return fields;
+}
+
+double millimetres_per_unit(std::string_view units) {
+  std::string u(trim(units));
+  for (auto& c : u) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (u.empty() || u == "mm" || u == "millimeter" || u == "millimeters" || u == "millimetre" ||
+      u == "millimetres")
+    return 1.0;
+  if (u == "cm" || u == "centimeter" || u == "centimeters" || u == "centimetre" ||
+      u == "centimetres")
+    return 10.0;
+  if (u == "m" || u == "meter" || u == "meters" || u == "metre" || u == "metres") return 1000.0;
+  if (u == "in" || u == "inch" || u == "inches") return 25.4;
+  return 0.0;
 }
 
 }  // namespace fetrans::text_detail

@@ -29,9 +29,15 @@ bool is_non_finite_spelling(std::string_view text);
 
 /// Shortest decimal that reads back as the same double ("0.1", "1e-07", "2").
 std::string format_double(double value);
+/// The same, appended to `out` (for writers of large tables).
+void append_double(std::string& out, double value);
 
 /// Fields of one delimited line (no quoting: TRC, CSV of numbers, whitespace-separated .lab
 /// lines when delimiter is ' ', which also splits on tabs and collapses runs).
 std::vector<std::string_view> split_fields(std::string_view line, char delimiter);
+
+/// Millimetres per unit for a length unit as motion files spell it (mm, cm, m, in and their long
+/// forms, any case; empty means mm), or 0 when unknown.
+double millimetres_per_unit(std::string_view units);
 
 }  // namespace fetrans::text_detail
