@@ -63,53 +63,60 @@ DtwResult dtw(const Eigen::Ref<const MatrixXd>& x, const Eigen::Ref<const Matrix
   std::vector<std::uint8_t> step(static_cast<std::size_t>(offset.back()));
 
   // Local costs by blocks of rows through one matrix product: ‖a−b‖² = ‖a‖² + ‖b‖² − 2a·b,
-  // on data centred by x's mean to keep the cancellation small.
+  // on data centred by x's mean to keep the cancellation small. The block is stored
+  // transposed (one column per x frame) so that a row of the DP reads it contiguously.
   const RowVectorXd centre = x.colwise().mean();
   const MatrixXd xc = x.rowwise() - centre, yc = y.rowwise() - centre;
   const VectorXd xn = xc.rowwise().squaredNorm(), yn = yc.rowwise().squaredNorm();
   constexpr Index kBlock = 64;
   MatrixXd cost_block;
   const double inf = std::numeric_limits<double>::infinity();
-  VectorXd prev = VectorXd::Constant(m, inf), cur = VectorXd::Constant(m, inf);
-  Index plo = 0, phi = -1;  // band of the previous row
+  // Accumulated cost of the previous and current rows, shifted by one: row[j + 1] = D(·, j),
+  // row[0] the virtual column −1. Cells a row may read outside the previous row's band are
+  // kept at +inf, so the recurrence needs no bounds tests. The virtual D(−1, −1) = 0 starts
+  // the path at (0, 0) through the diagonal step.
+  VectorXd prev = VectorXd::Constant(m + 1, inf), cur = VectorXd::Constant(m + 1, inf);
+  prev(0) = 0.0;
   for (Index i0 = 0; i0 < n; i0 += kBlock) {
     const Index rows = std::min(kBlock, n - i0);
     const Index c0 = lo[static_cast<std::size_t>(i0)];
     const Index cols = hi[static_cast<std::size_t>(i0 + rows - 1)] - c0 + 1;
-    cost_block.resize(rows, cols);
-    cost_block.noalias() = xc.middleRows(i0, rows) * yc.middleRows(c0, cols).transpose();
+    cost_block.resize(cols, rows);
+    cost_block.noalias() = yc.middleRows(c0, cols) * xc.middleRows(i0, rows).transpose();
+    cost_block = ((-2.0 * cost_block).colwise() + yn.segment(c0, cols)).rowwise() +
+                 xn.segment(i0, rows).transpose();
+    cost_block = cost_block.cwiseMax(0.0);
     for (Index r = 0; r < rows; ++r) {
       const Index i = i0 + r;
       const auto k = static_cast<std::size_t>(i);
-      std::uint8_t* dir = step.data() + offset[k];  // dir[j - lo[k]]: cell (i, j)
-      for (Index j = lo[k]; j <= hi[k]; ++j) {
-        const double c = std::max(0.0, xn(i) + yn(j) - 2.0 * cost_block(r, j - c0));
-        if (i == 0 && j == 0) {
-          cur(0) = 2 * c;
-          dir[0] = kDiagonal;
-          continue;
-        }
-        const bool up_ok = i > 0 && j >= plo && j <= phi;
-        const bool diag_ok = i > 0 && j > plo && j - 1 <= phi;
-        const double diag = diag_ok ? prev(j - 1) + 2 * c : inf;
-        const double up = up_ok ? prev(j) + c : inf;
-        const double left = j > lo[k] ? cur(j - 1) + c : inf;
-        if (diag <= up && diag <= left) {
-          cur(j) = diag;
-          dir[j - lo[k]] = kDiagonal;
-        } else if (up <= left) {
-          cur(j) = up;
-          dir[j - lo[k]] = kFromAbove;
-        } else {
-          cur(j) = left;
-          dir[j - lo[k]] = kFromLeft;
-        }
+      const Index jlo = lo[k], jhi = hi[k];
+      std::uint8_t* dir = step.data() + offset[k];  // dir[j - jlo]: cell (i, j)
+      const double* c = cost_block.col(r).data();  // c[j - c0]: local cost of (i, j)
+      const double* above = prev.data() + 1;             // above[j] = D(i − 1, j)
+      double* here = cur.data() + 1;
+      double left = inf;  // D(i, j − 1)
+      for (Index j = jlo; j <= jhi; ++j) {
+        const double cj = c[j - c0];
+        const double diag = above[j - 1] + 2 * cj;
+        const double up = above[j] + cj;
+        const double side = left + cj;
+        double best = diag;
+        std::uint8_t d = kDiagonal;
+        if (up < best) best = up, d = kFromAbove;
+        if (side < best) best = side, d = kFromLeft;
+        here[j] = best;
+        dir[j - jlo] = d;
+        left = best;
       }
+      // What the next row reads beyond this band must be +inf.
+      here[jlo - 1] = inf;
+      const Index next_hi = i + 1 < n ? hi[k + 1] : jhi;
+      for (Index j = jhi + 1; j <= next_hi; ++j) here[j] = inf;
       std::swap(prev, cur);
-      plo = lo[k];
-      phi = hi[k];
     }
   }
+  const Index plo = lo.back(), phi = hi.back();
+  const double* last_row = prev.data() + 1;
 
   // prev holds the last row. Open end: the best end by normalised cost.
   DtwResult result;
@@ -117,14 +124,14 @@ DtwResult dtw(const Eigen::Ref<const MatrixXd>& x, const Eigen::Ref<const Matrix
   if (params.open_end) {
     double best = inf;
     for (Index j = plo; j <= phi; ++j) {
-      const double normalised = prev(j) / static_cast<double>(n + j + 1);
+      const double normalised = last_row[j] / static_cast<double>(n + j + 1);
       if (normalised < best) {
         best = normalised;
         j_end = j;
       }
     }
   }
-  result.cost = prev(j_end);
+  result.cost = last_row[j_end];
   result.normalised_cost = result.cost / static_cast<double>(n + j_end + 1);
   if (!std::isfinite(result.cost))
     throw NumericalError("dtw: the accumulated cost overflowed (values too large)");

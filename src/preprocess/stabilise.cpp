@@ -1,10 +1,12 @@
 #include "fetrans/preprocess/stabilise.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "detail.hpp"
 #include "fetrans/core/errors.hpp"
+#include "fetrans/core/parallel.hpp"
 
 namespace fetrans {
 
@@ -33,15 +35,18 @@ bool solve_frame(const PointsD<D>& P, const PointsD<D>& Q, Index n, StabiliseMet
   const double var_p = Spp.trace();
   if (!(var_p > 0)) return false;
   if (method == StabiliseMethod::Affine) {
-    // Normal equations of the centred least-squares problem: A·Spp = Sqp.
-    Eigen::SelfAdjointEigenSolver<Mat> eig(Spp, Eigen::EigenvaluesOnly);
-    if (!(eig.eigenvalues()(0) > 1e-10 * eig.eigenvalues()(D - 1))) return false;
+    // Normal equations of the centred least-squares problem: A·Spp = Sqp. The points span
+    // every axis when λmin(Spp) is not negligible; λmin ≥ det / traceᴰ⁻¹ bounds it cheaply.
+    const double det = Spp.determinant();
+    if (!(det > 1e-10 * std::pow(var_p, D))) return false;
     A = Sqp * Spp.inverse();
     s = std::pow(std::abs(A.determinant()), 1.0 / D);
   } else {
     // Umeyama (1991), eqs. (39)-(42): R = U S Vᵀ with S flipping the last axis when
     // det(U)·det(V) < 0, so that R is a rotation and never a reflection.
-    Eigen::JacobiSVD<Mat> svd(Sqp, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    // Square input: no QR preconditioning is needed (and skipping it halves the cost).
+    Eigen::JacobiSVD<Mat, Eigen::NoQRPreconditioner> svd(Sqp,
+                                                         Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Vec sv = svd.singularValues();
     // The rotation is undetermined when the points are collinear (rank < D − 1).
     if (!(sv(D - 2) > 1e-12 * sv(0))) return false;
@@ -59,11 +64,12 @@ int min_points(int dims, StabiliseMethod method) {
   return dims == 3 && method == StabiliseMethod::Affine ? 4 : 3;
 }
 
+// "a rigid", "a similarity", "an affine": for messages.
 std::string method_name(StabiliseMethod method) {
   switch (method) {
-    case StabiliseMethod::Rigid: return "rigid";
-    case StabiliseMethod::Similarity: return "similarity";
-    case StabiliseMethod::Affine: return "affine";
+    case StabiliseMethod::Rigid: return "a rigid";
+    case StabiliseMethod::Similarity: return "a similarity";
+    case StabiliseMethod::Affine: return "an affine";
   }
   return "?";
 }
@@ -80,7 +86,7 @@ PoseFit fit_pose_d(const Eigen::Ref<const MatrixXd>& source, const Eigen::Ref<co
                           " points are degenerate (collinear" +
                           std::string(D == 3 && method == StabiliseMethod::Affine
                                           ? " or coplanar" : "") +
-                          ") for a " + method_name(method) + " fit");
+                          ") for " + method_name(method) + " fit");
   return PoseFit{A, b, s};
 }
 
@@ -111,17 +117,35 @@ void interpolate_pose(HeadPose& pose, Index a, Index b, Index t) {
   pose.linear.row(t) = Eigen::Map<const Eigen::Matrix<double, 1, D * D>>(R.data());
 }
 
-// out.col(m·D + r) = Σ_c M_t(r, c) · in.col(m·D + c) + v_t(r), per frame t: one pass per column,
-// vectorised over frames. M is #frames × D² (row-major per frame), v #frames × D.
+constexpr Index kFrameBlock = 512;  // frames per parallel task
+
+// out.col(m·D + r) = Σ_c M_t(r, c) · in.col(m·D + c) + v_t(r) for the frames t of block
+// [t0, t0 + len); M is #frames × D² (row-major per frame), v #frames × D. The block's M and v
+// stay in cache while every marker column is read and written once, vectorised over frames.
 template <int D>
-void map_columns(const MatrixXd& in, const MatrixXd& M, const MatrixXd& v, MatrixXd& out) {
-  out.resize(in.rows(), in.cols());
+void map_block(const MatrixXd& in, const MatrixXd& M, const MatrixXd& v, MatrixXd& out, Index t0,
+               Index len) {
   for (Index m = 0; m < in.cols() / D; ++m)
     for (int r = 0; r < D; ++r) {
-      auto o = out.col(m * D + r);
-      o = v.col(r);
-      for (int c = 0; c < D; ++c) o.array() += M.col(r * D + c).array() * in.col(m * D + c).array();
+      auto o = out.col(m * D + r).segment(t0, len).array();
+      auto x = [&](int c) { return in.col(m * D + c).segment(t0, len).array(); };
+      auto a = [&](int c) { return M.col(r * D + c).segment(t0, len).array(); };
+      if constexpr (D == 3)
+        o = v.col(r).segment(t0, len).array() + a(0) * x(0) + a(1) * x(1) + a(2) * x(2);
+      else
+        o = v.col(r).segment(t0, len).array() + a(0) * x(0) + a(1) * x(1);
     }
+}
+
+// Calls body(t0, len) for consecutive blocks of frames, in parallel (each block independent,
+// so the result does not depend on the thread count).
+template <class Body>
+void for_frame_blocks(Index n, Body&& body) {
+  const Index blocks = (n + kFrameBlock - 1) / kFrameBlock;
+  parallel_for(0, blocks, 0, [&](Index b) {
+    const Index t0 = b * kFrameBlock;
+    body(t0, std::min(kFrameBlock, n - t0));
+  });
 }
 
 std::vector<Index> marker_indices(const MotionClip& clip, const std::vector<std::string>& names,
@@ -158,37 +182,38 @@ StabiliseResult apply_d(const MotionClip& take, const MatrixXd& reference,
   pose.linear.resize(n, D * D);
   pose.translation.resize(n, D);
   pose.scale.resize(n);
-  MatrixXd inverse(n, D * D), inverse_shift(n, D);
   result.residual.setConstant(n, std::numeric_limits<double>::quiet_NaN());
 
   const PointsD<D> ref_all = reference.transpose();
-  PointsD<D> P(D, S), Q(D, S);  // the valid stable markers of one frame
   std::vector<char> fitted(static_cast<std::size_t>(n), 0);
-  Mat A;
-  Vec b;
-  double s = 1.0;
-  for (Index t = 0; t < n; ++t) {
-    Index count = 0;
-    for (Index k = 0; k < S; ++k) {
-      const Index col = stable[static_cast<std::size_t>(k)] * D;
-      if (std::isnan(take.data(t, col))) continue;
-      for (int a = 0; a < D; ++a) Q(a, count) = take.data(t, col + a);
-      P.col(count) = ref_all.col(k);
-      ++count;
+  for_frame_blocks(n, [&](Index t0, Index len) {
+    PointsD<D> P(D, S), Q(D, S);  // the valid stable markers of one frame
+    Mat A;
+    Vec b;
+    double s = 1.0;
+    for (Index t = t0; t < t0 + len; ++t) {
+      Index count = 0;
+      for (Index k = 0; k < S; ++k) {
+        const Index col = stable[static_cast<std::size_t>(k)] * D;
+        if (std::isnan(take.data(t, col))) continue;
+        for (int a = 0; a < D; ++a) Q(a, count) = take.data(t, col + a);
+        P.col(count) = ref_all.col(k);
+        ++count;
+      }
+      if (count < need || !Q.leftCols(count).allFinite() ||
+          !solve_frame<D>(P, Q, count, params.method, A, b, s))
+        continue;
+      fitted[static_cast<std::size_t>(t)] = 1;
+      const Eigen::Matrix<double, D, D, Eigen::RowMajor> Ar = A;
+      pose.linear.row(t) = Eigen::Map<const Eigen::Matrix<double, 1, D * D>>(Ar.data());
+      pose.translation.row(t) = b.transpose();
+      pose.scale(t) = s;
+      double sq = 0;
+      const Mat Ai = A.inverse();
+      for (Index k = 0; k < count; ++k) sq += (Ai * (Q.col(k) - b) - P.col(k)).squaredNorm();
+      result.residual(t) = std::sqrt(sq / static_cast<double>(count));
     }
-    if (count < need || !Q.leftCols(count).allFinite() ||
-        !solve_frame<D>(P, Q, count, params.method, A, b, s))
-      continue;
-    fitted[static_cast<std::size_t>(t)] = 1;
-    const Eigen::Matrix<double, D, D, Eigen::RowMajor> Ar = A;
-    pose.linear.row(t) = Eigen::Map<const Eigen::Matrix<double, 1, D * D>>(Ar.data());
-    pose.translation.row(t) = b.transpose();
-    pose.scale(t) = s;
-    double sq = 0;
-    const Mat Ai = A.inverse();
-    for (Index k = 0; k < count; ++k) sq += (Ai * (Q.col(k) - b) - P.col(k)).squaredNorm();
-    result.residual(t) = std::sqrt(sq / static_cast<double>(count));
-  }
+  });
 
   // Frames without a fit: interpolated between fitted neighbours, held at the ends, or refused.
   Index previous = -1;
@@ -217,18 +242,21 @@ StabiliseResult apply_d(const MotionClip& take, const MatrixXd& reference,
     previous = t;
   }
 
-  for (Index t = 0; t < n; ++t) {
-    const Eigen::Matrix<double, D, D, Eigen::RowMajor> Ar =
-        Eigen::Map<const Eigen::Matrix<double, D, D, Eigen::RowMajor>>(pose.linear.row(t).eval().data());
-    const Eigen::Matrix<double, D, D, Eigen::RowMajor> Ai = Ar.inverse();
-    inverse.row(t) = Eigen::Map<const Eigen::Matrix<double, 1, D * D>>(Ai.data());
-    inverse_shift.row(t) = -(Ai * pose.translation.row(t).transpose()).transpose();
-  }
   result.clip.dims = D;
   result.clip.fps = take.fps;
   result.clip.marker_names = take.marker_names;
   result.clip.source = take.source;
-  map_columns<D>(take.data, inverse, inverse_shift, result.clip.data);
+  result.clip.data.resize(n, take.data.cols());
+  MatrixXd inverse(n, D * D), inverse_shift(n, D);
+  for_frame_blocks(n, [&](Index t0, Index len) {
+    using RowMat = Eigen::Matrix<double, D, D, Eigen::RowMajor>;
+    for (Index t = t0; t < t0 + len; ++t) {
+      const RowMat Ai = Eigen::Map<const RowMat>(pose.linear.row(t).eval().data()).inverse();
+      inverse.row(t) = Eigen::Map<const Eigen::Matrix<double, 1, D * D>>(Ai.data());
+      inverse_shift.row(t) = -(Ai * pose.translation.row(t).transpose()).transpose();
+    }
+    map_block<D>(take.data, inverse, inverse_shift, result.clip.data, t0, len);
+  });
   return result;
 }
 
@@ -245,7 +273,7 @@ PoseFit fit_pose(const Eigen::Ref<const MatrixXd>& source, const Eigen::Ref<cons
                      std::to_string(source.cols()));
   const int need = min_points(static_cast<int>(source.cols()), method);
   if (source.rows() < need)
-    throw InvalidArgument("fit_pose: a " + method_name(method) + " fit needs at least " +
+    throw InvalidArgument("fit_pose: " + method_name(method) + " fit needs at least " +
                           std::to_string(need) + " points, got " + std::to_string(source.rows()));
   if (!source.allFinite() || !target.allFinite())
     throw InvalidArgument("fit_pose: the points contain NaN or infinite values");
@@ -281,7 +309,7 @@ void Stabiliser::fit(const MotionClip& neutral) {
   const auto stable = marker_indices(neutral, roles_.stable, "Stabiliser::fit");
   const int need = min_points(neutral.dims, params_.method);
   if (static_cast<int>(stable.size()) < need)
-    throw InvalidArgument("Stabiliser::fit: a " + method_name(params_.method) + " fit in " +
+    throw InvalidArgument("Stabiliser::fit: " + method_name(params_.method) + " fit in " +
                           std::to_string(neutral.dims) + "D needs at least " +
                           std::to_string(need) + " stable markers, " +
                           std::to_string(stable.size()) + " given");
@@ -393,10 +421,12 @@ MotionClip apply_head_motion(const MotionClip& stabilised, const HeadPose& pose)
                      std::to_string(pose.frames()) + " frames of " + std::to_string(pose.dims) +
                      "D");
   MotionClip out = stabilised;
-  if (pose.dims == 2)
-    map_columns<2>(stabilised.data, pose.linear, pose.translation, out.data);
-  else
-    map_columns<3>(stabilised.data, pose.linear, pose.translation, out.data);
+  for_frame_blocks(out.frames(), [&](Index t0, Index len) {
+    if (pose.dims == 2)
+      map_block<2>(stabilised.data, pose.linear, pose.translation, out.data, t0, len);
+    else
+      map_block<3>(stabilised.data, pose.linear, pose.translation, out.data, t0, len);
+  });
   return out;
 }
 
