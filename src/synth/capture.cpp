@@ -26,10 +26,22 @@ Index poisson(double mean, RandomStream& rng) {
 }  // namespace
 
 MatrixXd marker_noise(Index frames, Index cols, double noise_mm, RandomStream& rng) {
-  MatrixXd n(frames, cols);
-  for (Index c = 0; c < cols; ++c)
-    for (Index f = 0; f < frames; ++f) n(f, c) = noise_mm * rng.normal();
-  return n;
+  // Box-Muller on whole arrays (vectorised log, sin and cos): the cells in column-major order
+  // take the cosine and sine halves of consecutive pairs.
+  const Index cells = frames * cols, pairs = (cells + 1) / 2;
+  Eigen::ArrayXd u1(pairs), u2(pairs);
+  for (Index i = 0; i < pairs; ++i) {
+    u1[i] = rng.uniform();
+    u2[i] = rng.uniform();
+  }
+  const Eigen::ArrayXd radius = noise_mm * (-2.0 * u1.log()).sqrt();
+  // single precision is plenty for the angle, and Eigen vectorises float sin and cos
+  const Eigen::ArrayXf angle = (6.283185307179586476925 * u2).cast<float>();
+  const Eigen::ArrayXf cos = angle.cos(), sin = angle.sin();
+  Eigen::ArrayXd all(2 * pairs);
+  all.head(pairs) = radius * cos.cast<double>();
+  all.tail(pairs) = radius * sin.cast<double>();
+  return Eigen::Map<const MatrixXd>(all.data(), frames, cols);
 }
 
 Index add_gaps(MatrixXd& data, int dims, double fps, double gap_rate, RandomStream& rng) {

@@ -9,7 +9,7 @@ namespace fetrans::synth {
 
 namespace {
 
-constexpr double kJawMaxAngle = 0.30;  // radians at activation 1 (about 17 degrees)
+constexpr double kJawMaxAngle = 0.26;  // radians at activation 1 (about 15 degrees)
 
 Index find(const std::string& name) {
   const auto& set = marker_set();
@@ -103,7 +103,7 @@ FaceRig::FaceRig(const Face& face) : face_(face) {
     if (corner) set(m, Control::UpperLipRaise, {s * 0.5, 1.5, 0});
     if (lower) set(m, Control::LowerLipDepress, {s * 0.5 * std::abs(u), -4.0 * (1.0 - 0.5 * u * u), 1.0});
     if (corner) set(m, Control::LowerLipDepress, {0, -1.0, 0});
-    set(m, Control::CornerPull, Eigen::Vector3d(s * 4.5, 3.5, -2.0) * near_corner);
+    set(m, Control::CornerPull, Eigen::Vector3d(s * 5.5, 5.0, -2.5) * near_corner);
     set(m, Control::CornerDepress, Eigen::Vector3d(s * 1.0, -4.0, -0.5) * near_corner);
     if (info[m].inner_lip) set(m, Control::LipPress, {0, 0, -2.0});
     else if (!corner) set(m, Control::LipPress, Eigen::Vector3d(0, -1.2 * vert, -1.5) * (1.0 - 0.5 * u * u));

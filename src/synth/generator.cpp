@@ -7,42 +7,19 @@
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/parallel.hpp"
 #include "fetrans/synth/capture.hpp"
+#include "signals.hpp"
 #include "streams.hpp"
 
 namespace fetrans::synth {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 using detail::Purpose;
+using detail::Wiggle;
+using detail::pulse;
 
 constexpr int C(Control c) { return static_cast<int>(c); }
-
-// A smooth random signal of unit RMS (sum of sinusoids).
-struct Wiggle {
-  double freq[3], phase[3], weight[3];
-  Wiggle(RandomStream& rng, double f_lo, double f_hi) {
-    double total = 0;
-    for (int k = 0; k < 3; ++k) {
-      freq[k] = f_lo + (f_hi - f_lo) * rng.uniform();
-      phase[k] = 2 * kPi * rng.uniform();
-      weight[k] = 0.5 + rng.uniform();
-      total += weight[k] * weight[k] / 2;
-    }
-    for (double& w : weight) w /= std::sqrt(total);
-  }
-  double operator()(double t) const {
-    double v = 0;
-    for (int k = 0; k < 3; ++k) v += weight[k] * std::sin(2 * kPi * freq[k] * t + phase[k]);
-    return v;
-  }
-};
-
-// A raised-cosine pulse of unit height, `width` seconds wide, centred at `centre`.
-double pulse(double t, double centre, double width) {
-  const double x = (t - centre) / width;
-  return std::abs(x) < 0.5 ? 0.5 * (1.0 + std::cos(2 * kPi * x)) : 0.0;
-}
 
 // Lengthens the last (silent) segment so that the utterance lasts a whole number of frames.
 void fit_to_frames(VectorXd& d, double fps) {
@@ -199,16 +176,19 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
       const bool has_nod = prosody_rng.bernoulli(nod_p);
       const double nod_amp = 1.5 * (0.6 + 0.8 * prosody_rng.uniform()) * (1.0 + 0.5 * profile.arousal * intensity);
       if (has_flash)
-        for (Index f = 0; f < frames; ++f)
+        for (Index f = std::max<Index>(0, static_cast<Index>((onset - 0.15) * fps));
+             f < frames && static_cast<double>(f) / fps < onset + 0.25; ++f)
           expression.row(f) += flash_amp * pulse(static_cast<double>(f) / fps, onset + 0.05, 0.35) * flash.transpose();
       if (has_nod) nods.push_back({centre, 0.4, nod_amp});
     }
     const ControlVector tonic = profile.tonic * (intensity * style.expressivity);
-    for (Index f = 0; f < frames; ++f) {
-      const double t = static_cast<double>(f) / fps;
-      double emphasis = 0.0;
-      for (double c : stress_times) emphasis += pulse(t, c, 0.4);
-      expression.row(f) += (tonic * (1.0 + 0.12 * fluctuation(t) + 0.15 * std::min(emphasis, 1.0))).transpose();
+    if (!tonic.isZero()) {
+      VectorXd level = 1.0 + 0.12 * fluctuation.sample(frames, fps).array();
+      for (double c : stress_times)
+        for (Index f = std::max<Index>(0, static_cast<Index>((c - 0.2) * fps));
+             f < frames && static_cast<double>(f) / fps < c + 0.2; ++f)
+          level[f] += 0.15 * pulse(static_cast<double>(f) / fps, c, 0.4);
+      expression += level * tonic.transpose();
     }
 
     // Spontaneous: blinks, occasional brief expressions, slow drift. Unpredictable.
@@ -232,16 +212,14 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
     for (double t = -std::log(rng.uniform()) / 0.12; t < duration; t += -std::log(rng.uniform()) / 0.12) {
       const Control c = brief[rng.below(6)];
       const double amp = 0.15 + 0.2 * rng.uniform(), width = 0.4 + 0.6 * rng.uniform();
-      for (Index f = 0; f < frames; ++f)
+      for (Index f = std::max<Index>(0, static_cast<Index>((t - width / 2) * fps));
+           f < frames && static_cast<double>(f) / fps < t + width / 2; ++f)
         spontaneous(f, C(c)) += amp * pulse(static_cast<double>(f) / fps, t, width);
     }
     const Wiggle drift_brow(rng, 0.1, 0.4), drift_corner(rng, 0.1, 0.4), drift_cheek(rng, 0.1, 0.4);
-    for (Index f = 0; f < frames; ++f) {
-      const double t = static_cast<double>(f) / fps;
-      spontaneous(f, C(Control::InnerBrowRaise)) += 0.04 * drift_brow(t);
-      spontaneous(f, C(Control::CornerPull)) += 0.04 * drift_corner(t);
-      spontaneous(f, C(Control::CheekRaise)) += 0.03 * drift_cheek(t);
-    }
+    spontaneous.col(C(Control::InnerBrowRaise)) += 0.04 * drift_brow.sample(frames, fps);
+    spontaneous.col(C(Control::CornerPull)) += 0.04 * drift_corner.sample(frames, fps);
+    spontaneous.col(C(Control::CheekRaise)) += 0.03 * drift_cheek.sample(frames, fps);
     spontaneous *= params_.spontaneous;
   }
 
@@ -254,13 +232,9 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
     auto rng = detail::stream(seed, Purpose::SkinSlide, take_key);
     for (Index m : stable_markers())
       for (int a = 0; a < 3; ++a) {
-        const Wiggle slide(rng, 0.1, 0.6);
-        const double amp = 0.25 * params_.spontaneous;
-        for (Index f = 0; f < frames; ++f) {
-          const double v = amp * slide(static_cast<double>(f) / fps);
-          head_fixed(f, m * 3 + a) += v;
-          unpredictable(f, m * 3 + a) += v;
-        }
+        const VectorXd v = 0.25 * params_.spontaneous * Wiggle(rng, 0.1, 0.6).sample(frames, fps);
+        head_fixed.col(m * 3 + a) += v;
+        unpredictable.col(m * 3 + a) += v;
       }
   }
 

@@ -3,33 +3,15 @@
 #include <cmath>
 
 #include "fetrans/core/errors.hpp"
+#include "signals.hpp"
 
 namespace fetrans::synth {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
+using detail::Wiggle;
 constexpr double kDeg = kPi / 180.0;
-
-// A smooth random signal with unit RMS: a few sinusoids of random frequency and phase.
-struct Wiggle {
-  double freq[3], phase[3], weight[3];
-  explicit Wiggle(RandomStream& rng, double f_lo, double f_hi) {
-    double total = 0;
-    for (int k = 0; k < 3; ++k) {
-      freq[k] = f_lo + (f_hi - f_lo) * rng.uniform();
-      phase[k] = 2 * kPi * rng.uniform();
-      weight[k] = 0.5 + rng.uniform();
-      total += weight[k] * weight[k] / 2;
-    }
-    for (double& w : weight) w /= std::sqrt(total);
-  }
-  double operator()(double t) const {
-    double v = 0;
-    for (int k = 0; k < 3; ++k) v += weight[k] * std::sin(2 * kPi * freq[k] * t + phase[k]);
-    return v;
-  }
-};
 
 void check(const MatrixXd& m, const HeadPose& pose, const char* what) {
   if (m.rows() != pose.frames() || m.cols() % 3 != 0)
