@@ -2,6 +2,7 @@
 
 #include "fetrans/baselines/linear.hpp"
 #include "fetrans/baselines/mlp.hpp"
+#include "fetrans/baselines/trivial.hpp"
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/json.hpp"
 
@@ -41,6 +42,9 @@ std::unique_ptr<SequenceModel> sequence_model_from_json(const nlohmann::json& j)
   if (name == "lr") return std::make_unique<LrModel>(LrModel::from_json(j));
   if (name == "ar") return std::make_unique<ArModel>(ArModel::from_json(j));
   if (name == "mlp") return std::make_unique<MlpModel>(MlpModel::from_json(j));
+  if (name == "copy_input") return std::make_unique<CopyInputModel>(CopyInputModel::from_json(j));
+  if (name == "zero_velocity")
+    return std::make_unique<ZeroVelocityModel>(ZeroVelocityModel::from_json(j));
   throw InvalidArgument("model: unknown kind '" + name + "'");
 }
 
