@@ -66,6 +66,11 @@ RowVectorXd row_vector_from_json(const nlohmann::json& j, const std::string& wha
   return M.row(0);
 }
 
-std::string format_number(double value) { return detail::format_real(value); }
+std::string format_number(double value) {
+  // Whole numbers as integers ("100", not "1e+02"), others in the shortest exact form.
+  if (std::isfinite(value) && value == std::round(value) && std::abs(value) < 1e15)
+    return std::to_string(static_cast<long long>(value));
+  return detail::format_real(value);
+}
 
 }  // namespace fetrans::preprocess_detail

@@ -26,6 +26,7 @@ RowVectorXd row_vector_from_json(const nlohmann::json& j, const std::string& wha
 /// j[key], or an InvalidArgument naming `owner` and the key when absent.
 const nlohmann::json& required(const nlohmann::json& j, const char* key, const std::string& owner);
 
-/// The shortest text that reads back as the same double ("100", "0.1").
+/// A number for messages: whole numbers as integers ("100"), others in the shortest text that
+/// reads back as the same double ("0.1").
 std::string format_number(double value);
 }  // namespace fetrans::preprocess_detail
