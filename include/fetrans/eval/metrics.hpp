@@ -59,6 +59,13 @@ class MarkerErrorAccumulator {
     }
   }
 
+  /// Adds what another accumulator pooled (merging in a fixed order keeps results reproducible).
+  void merge(const MarkerErrorAccumulator& other) {
+    if (other.dims_ != dims_) throw ShapeError("MarkerErrorAccumulator::merge: different dims");
+    sum_squared_ += other.sum_squared_;
+    count_ += other.count_;
+  }
+
   /// The pooled RMS marker error (mm); NaN when nothing was added.
   double rms() const { return count_ ? std::sqrt(sum_squared_ / count_) : std::nan(""); }
   /// Number of (frame, marker) pairs pooled.
