@@ -1,5 +1,7 @@
 #include "fetrans/model/iotrbm.hpp"
 
+#include "fetrans/core/json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -221,28 +223,32 @@ std::string load_error(const nlohmann::json& j) {
 }
 
 TEST(Iotrbm, JsonLoadValidatesShapesWithClearErrors) {
-  const nlohmann::json good = random_model<double>(2, 3, 4, 2, 3, test_seed()).to_json();
+  const nlohmann::json good =
+      nlohmann::json::parse(random_model<double>(2, 3, 4, 2, 3, test_seed()).to_json().dump());
   auto j = good;
-  j["W"][1].push_back(0.5);
-  EXPECT_NE(load_error(j).find("'W' must be 3 × 4 (output_dims × hidden_units); row 1 has 5"),
+  j["W"] = nlohmann::json::parse(matrix_to_json(MatrixXd::Zero(3, 5), "W").dump());
+  EXPECT_NE(load_error(j).find("'W' (output_dims × hidden_units): expected a 3 x 4 matrix, got 3 x 5"),
             std::string::npos)
       << load_error(j);
   j = good;
-  j["Q"].erase(0);
-  EXPECT_NE(load_error(j).find("'Q' must be 4 × 4"), std::string::npos) << load_error(j);
+  j["Q"]["data"].erase(0);
+  EXPECT_NE(load_error(j).find("'Q' (hidden_units × input_order·input_dims): 15 values for a 4 x 4"),
+            std::string::npos)
+      << load_error(j);
   j = good;
   j.erase("d");
-  EXPECT_NE(load_error(j).find("missing entry 'd'"), std::string::npos) << load_error(j);
+  EXPECT_NE(load_error(j).find("missing field 'd'"), std::string::npos) << load_error(j);
   j = good;
-  j["c"][0] = "x";
-  EXPECT_NE(load_error(j).find("c(0) must be a finite number"), std::string::npos)
+  j["c"]["data"][0] = "x";
+  EXPECT_NE(load_error(j).find("'c' (output_dims × 1): value 0 is not a finite number"),
+            std::string::npos)
       << load_error(j);
   j = good;
   j["params"]["hidden_units"] = 0;
   EXPECT_NE(load_error(j).find("hidden_units"), std::string::npos) << load_error(j);
   j = good;
   j["extra"] = 1;
-  EXPECT_NE(load_error(j).find("unknown entry 'extra'"), std::string::npos) << load_error(j);
+  EXPECT_NE(load_error(j).find("unknown field 'extra'"), std::string::npos) << load_error(j);
   j = good;
   j["version"] = 2;
   EXPECT_NE(load_error(j).find("version 2"), std::string::npos) << load_error(j);
@@ -256,7 +262,8 @@ TEST(Iotrbm, RefusesToSaveNonFiniteWeights) {
     model.to_json();
     FAIL() << "no error";
   } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("D(1, 2)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("D: non-finite value at (1, 2)"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -151,10 +151,10 @@ class Iotrbm {
   /// value, or nullptr when all are finite.
   const char* first_non_finite() const;
 
-  /// The parameters and weights as JSON (doubles in their shortest exact form, so that
-  /// save → load → save gives the same bytes). Matrices are arrays of rows. P and Q are left out
-  /// when there is no input. Throws NumericalError if a weight is not finite.
-  nlohmann::json to_json() const;
+  /// The parameters and weights as JSON, matrices in core/json.hpp's form (doubles that read
+  /// back exactly, so save → load → save gives the same bytes). P and Q are left out when there
+  /// is no input. Throws NumericalError if a weight is not finite.
+  nlohmann::ordered_json to_json() const;
   /// Reads what to_json() wrote; wrong keys, types or shapes throw InvalidArgument / ShapeError
   /// naming the entry and what was expected.
   static Iotrbm from_json(const nlohmann::json& j);

@@ -5,7 +5,11 @@
 #include <cmath>
 #include <string>
 
+#include <algorithm>
+#include <iterator>
+
 #include "fetrans/core/errors.hpp"
+#include "fetrans/core/json.hpp"
 
 namespace fetrans {
 
@@ -36,96 +40,6 @@ inline MatrixXd hidden_states(Index hidden_units) {
 /// Rows per block when a #rows × 2^Nh matrix is formed: about 32 MB of doubles at most.
 inline Index exact_block_rows(Index hidden_units) {
   return std::max<Index>(1, (Index{1} << 22) >> hidden_units);
-}
-
-template <class Derived>
-nlohmann::json matrix_to_json(const Eigen::MatrixBase<Derived>& m, const char* name) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Index c = 0; c < m.cols(); ++c) {
-      const double value = static_cast<double>(m(r, c));
-      if (!std::isfinite(value))
-        throw NumericalError(std::string("Iotrbm::to_json: ") + name + "(" + std::to_string(r) +
-                             ", " + std::to_string(c) + ") is not finite; refusing to save");
-      row.push_back(value);
-    }
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-template <class Derived>
-nlohmann::json vector_to_json(const Eigen::MatrixBase<Derived>& v, const char* name) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Index i = 0; i < v.size(); ++i) {
-    const double value = static_cast<double>(v(i));
-    if (!std::isfinite(value))
-      throw NumericalError(std::string("Iotrbm::to_json: ") + name + "(" + std::to_string(i) +
-                           ") is not finite; refusing to save");
-    out.push_back(value);
-  }
-  return out;
-}
-
-inline const nlohmann::json& json_entry(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  if (it == j.end())
-    throw InvalidArgument(std::string("Iotrbm::from_json: missing entry '") + key + "'");
-  return *it;
-}
-
-inline Index json_dims(const nlohmann::json& j, const char* key, Index min) {
-  const auto& v = json_entry(j, key);
-  if (!v.is_number_integer() || v.get<std::int64_t>() < min)
-    throw InvalidArgument(std::string("Iotrbm::from_json: '") + key +
-                          "' must be an integer >= " + std::to_string(min) + ", got " + v.dump());
-  return static_cast<Index>(v.get<std::int64_t>());
-}
-
-inline double json_number(const nlohmann::json& v, const std::string& where) {
-  if (!v.is_number() || !std::isfinite(v.get<double>()))
-    throw InvalidArgument("Iotrbm::from_json: " + where + " must be a finite number, got " +
-                          v.dump());
-  return v.get<double>();
-}
-
-/// Reads a rows × cols array of rows into `out` (a block of the model's storage).
-template <class Derived>
-void matrix_from_json(const nlohmann::json& j, const char* key, const char* shape_words,
-                      Eigen::MatrixBase<Derived>& out) {
-  const auto& v = json_entry(j, key);
-  const std::string expected = std::string("'") + key + "' must be " +
-                               std::to_string(out.rows()) + " × " + std::to_string(out.cols()) +
-                               " (" + shape_words + ")";
-  if (!v.is_array() || static_cast<Index>(v.size()) != out.rows())
-    throw ShapeError("Iotrbm::from_json: " + expected + ", an array of " +
-                     std::to_string(out.rows()) + " rows; got " +
-                     (v.is_array() ? std::to_string(v.size()) + " rows" : v.type_name()));
-  for (Index r = 0; r < out.rows(); ++r) {
-    const auto& row = v[static_cast<std::size_t>(r)];
-    if (!row.is_array() || static_cast<Index>(row.size()) != out.cols())
-      throw ShapeError("Iotrbm::from_json: " + expected + "; row " + std::to_string(r) +
-                       " has " + (row.is_array() ? std::to_string(row.size()) + " values" :
-                                                   std::string("type ") + row.type_name()));
-    for (Index c = 0; c < out.cols(); ++c)
-      out(r, c) = static_cast<typename Derived::Scalar>(json_number(
-          row[static_cast<std::size_t>(c)],
-          std::string(key) + "(" + std::to_string(r) + ", " + std::to_string(c) + ")"));
-  }
-}
-
-template <class Derived>
-void vector_from_json(const nlohmann::json& j, const char* key, const char* shape_words,
-                      Eigen::MatrixBase<Derived>& out) {
-  const auto& v = json_entry(j, key);
-  if (!v.is_array() || static_cast<Index>(v.size()) != out.size())
-    throw ShapeError(std::string("Iotrbm::from_json: '") + key + "' must be an array of " +
-                     std::to_string(out.size()) + " values (" + shape_words + "); got " +
-                     (v.is_array() ? std::to_string(v.size()) + " values" : v.type_name()));
-  for (Index i = 0; i < out.size(); ++i)
-    out(i) = static_cast<typename Derived::Scalar>(
-        json_number(v[static_cast<std::size_t>(i)], std::string(key) + "(" + std::to_string(i) + ")"));
 }
 
 }  // namespace detail
@@ -344,67 +258,74 @@ const char* Iotrbm<Scalar>::first_non_finite() const {
 }
 
 template <class Scalar>
-nlohmann::json Iotrbm<Scalar>::to_json() const {
-  nlohmann::json j;
+nlohmann::ordered_json Iotrbm<Scalar>::to_json() const {
+  nlohmann::ordered_json j;
   j["format"] = "fetrans-iotrbm";
   j["version"] = 1;
-  j["params"] = nlohmann::json::parse(params_to_json(params_).dump());
-  j["input_dims"] = static_cast<std::int64_t>(ns_);
-  j["output_dims"] = static_cast<std::int64_t>(no_);
-  j["W"] = detail::matrix_to_json(W_, "W");
-  j["c"] = detail::vector_to_json(c(), "c");
-  j["d"] = detail::vector_to_json(d(), "d");
-  j["C"] = detail::matrix_to_json(C(), "C");
-  j["D"] = detail::matrix_to_json(D(), "D");
+  j["params"] = params_to_json(params_);
+  j["input_dims"] = ns_;
+  j["output_dims"] = no_;
+  auto put = [&j](const char* name, const auto& m) {
+    j[name] = matrix_to_json(m.template cast<double>(), std::string("Iotrbm::to_json: ") + name);
+  };
+  put("W", W_);
+  put("c", c());
+  put("d", d());
+  put("C", C());
+  put("D", D());
   if (ns_ > 0) {
-    j["P"] = detail::matrix_to_json(P(), "P");
-    j["Q"] = detail::matrix_to_json(Q(), "Q");
+    put("P", P());
+    put("Q", Q());
   }
   return j;
 }
 
 template <class Scalar>
 Iotrbm<Scalar> Iotrbm<Scalar>::from_json(const nlohmann::json& j) {
+  const std::string owner = "Iotrbm::from_json";
   if (!j.is_object())
-    throw InvalidArgument("Iotrbm::from_json: expected a JSON object, got " +
-                          std::string(j.type_name()));
-  const auto& format = detail::json_entry(j, "format");
+    throw InvalidArgument(owner + ": expected a JSON object, got " + std::string(j.type_name()));
+  const auto& format = required_field(j, "format", owner);
   if (format != "fetrans-iotrbm")
-    throw InvalidArgument("Iotrbm::from_json: 'format' must be \"fetrans-iotrbm\", got " +
-                          format.dump());
-  const auto& version = detail::json_entry(j, "version");
+    throw InvalidArgument(owner + ": 'format' must be \"fetrans-iotrbm\", got " + format.dump());
+  const auto& version = required_field(j, "version", owner);
   if (version != 1)
-    throw InvalidArgument("Iotrbm::from_json: weights format version " + version.dump() +
+    throw InvalidArgument(owner + ": weights format version " + version.dump() +
                           " is not supported (this library reads version 1)");
-  IotrbmParams params;
-  params_from_json(params, detail::json_entry(j, "params"));
-  const Index ns = detail::json_dims(j, "input_dims", 0);
-  const Index no = detail::json_dims(j, "output_dims", 1);
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
     static const char* const known[] = {"format", "version", "params", "input_dims",
                                         "output_dims", "W", "c", "d", "C", "D", "P", "Q"};
-    bool ok = false;
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) throw InvalidArgument("Iotrbm::from_json: unknown entry '" + key + "'");
-    (void)value;
+    if (std::none_of(std::begin(known), std::end(known),
+                     [&](const char* k) { return item.key() == k; }))
+      throw InvalidArgument(owner + ": unknown field '" + item.key() + "'");
   }
+  IotrbmParams params;
+  params_from_json(params, required_field(j, "params", owner));
+  auto dims = [&](const char* key, Index min) {
+    const auto& v = required_field(j, key, owner);
+    if (!v.is_number_integer() || v.get<std::int64_t>() < min)
+      throw InvalidArgument(owner + ": '" + key + "' must be an integer >= " +
+                            std::to_string(min) + ", got " + v.dump());
+    return static_cast<Index>(v.get<std::int64_t>());
+  };
+  const Index ns = dims("input_dims", 0), no = dims("output_dims", 1);
   Iotrbm model(params, ns, no);
-  detail::matrix_from_json(j, "W", "output_dims × hidden_units", model.W_);
-  auto c = model.c();
-  auto d = model.d();
-  auto C = model.C();
-  auto D = model.D();
-  detail::vector_from_json(j, "c", "output_dims", c);
-  detail::vector_from_json(j, "d", "hidden_units", d);
-  detail::matrix_from_json(j, "C", "output_dims × output_order·output_dims", C);
-  detail::matrix_from_json(j, "D", "hidden_units × output_order·output_dims", D);
+  auto get = [&](const char* name, const char* shape, auto&& block) {
+    block = matrix_from_json(required_field(j, name, owner),
+                             owner + ": '" + name + "' (" + shape + ")", block.rows(),
+                             block.cols())
+                .template cast<Scalar>();
+  };
+  get("W", "output_dims × hidden_units", model.W_);
+  get("c", "output_dims × 1", model.c());
+  get("d", "hidden_units × 1", model.d());
+  get("C", "output_dims × output_order·output_dims", model.C());
+  get("D", "hidden_units × output_order·output_dims", model.D());
   if (ns > 0) {
-    auto P = model.P();
-    auto Q = model.Q();
-    detail::matrix_from_json(j, "P", "output_dims × input_order·input_dims", P);
-    detail::matrix_from_json(j, "Q", "hidden_units × input_order·input_dims", Q);
+    get("P", "output_dims × input_order·input_dims", model.P());
+    get("Q", "hidden_units × input_order·input_dims", model.Q());
   } else if (j.contains("P") || j.contains("Q")) {
-    throw InvalidArgument("Iotrbm::from_json: 'P' and 'Q' must be absent when input_dims is 0");
+    throw InvalidArgument(owner + ": 'P' and 'Q' must be absent when input_dims is 0");
   }
   return model;
 }
