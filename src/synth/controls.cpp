@@ -29,7 +29,7 @@ double gauss(const Eigen::Vector3d& p, const Eigen::Vector3d& centre, double sig
 
 // Lips in contact once the closure gesture passes a threshold: bilabials close completely
 // even when coarticulation keeps their control a little below 1.
-double contact(double closure) { return smoothstep((closure - 0.15) / 0.6); }
+double contact(double closure) { return smoothstep((closure - 0.1) / 0.55); }
 
 }  // namespace
 

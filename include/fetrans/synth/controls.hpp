@@ -16,7 +16,7 @@ namespace fetrans::synth {
 /// The controls. Activations are dimensionless, about 0..1 (squint may be negative: eyes
 /// widened).
 enum class Control : int {
-  JawOpen,          ///< rotation about the jaw axis, 1 = 17 degrees
+  JawOpen,          ///< rotation about the jaw axis, 1 = 15 degrees
   LipRound,         ///< corners drawn in, lips forward (pucker)
   LipProtrude,      ///< lips forward and everted (SH, CH)
   LipSpread,        ///< corners drawn back and out (IY)

@@ -12,6 +12,7 @@
 #include "fetrans/core/types.hpp"
 #include "fetrans/io/labels.hpp"
 #include "fetrans/io/motion_clip.hpp"
+#include "fetrans/io/motion_io.hpp"
 #include "fetrans/synth/controls.hpp"
 #include "fetrans/synth/emotion.hpp"
 #include "fetrans/synth/head_motion.hpp"
@@ -23,9 +24,6 @@ namespace fetrans::synth {
 /// The generator's version: part of the cache key of the embedded default corpus. Bump it
 /// whenever the output for a seed changes.
 inline constexpr int kGeneratorVersion = 1;
-
-/// File format of the motion files a corpus folder gets.
-enum class MotionFormat { C3d, Trc, Csv };
 
 /// What to generate. Presets (synth_preset) set the sizes; every field can be overridden.
 struct SynthParams {
@@ -75,7 +73,7 @@ struct SynthParams {
           .help("scale of the spontaneous gestures (blinks, brow and mouth movements)"));
     v(param("format", format, MotionFormat::C3d)
           .choices({{"c3d", MotionFormat::C3d}, {"trc", MotionFormat::Trc}, {"csv", MotionFormat::Csv}})
-          .help("file format of the motion files"));
+          .help("file format of the motion files (2D takes: csv)"));
     v(param("threads", threads, 0).min(0).help("threads to generate with (0: all available)"));
   }
 };
