@@ -3,19 +3,17 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 
 namespace fetrans::detail {
 
 std::string format_real(double value) {
-  // The shortest decimal text that reads back as the same double.
-  char buffer[32];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
+  // The shortest decimal text that reads back as the same double ("150", "0.1", "1e-06").
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
 }
 
 bool parse_bool(const std::string& text, bool& out) {

@@ -155,6 +155,8 @@ TEST(Params, RealsFormatAsShortestRoundTrip) {
   EXPECT_EQ(detail::format_real(0.1), "0.1");
   EXPECT_EQ(detail::format_real(1e-6), "1e-06");
   EXPECT_EQ(detail::format_real(1.0 / 3.0), "0.3333333333333333");
+  EXPECT_EQ(detail::format_real(150.0), "150");
+  EXPECT_EQ(detail::format_real(-2.5e300), "-2.5e+300");
 }
 
 }  // namespace
