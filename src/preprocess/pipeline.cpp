@@ -110,11 +110,13 @@ void Pipeline::fit_features(const std::vector<MotionClip>& stabilised) {
 
 void Pipeline::fit(const std::vector<MotionClip>& takes, const MotionClip& reference) {
   if (takes.empty()) throw InvalidArgument("Pipeline::fit: no takes given");
-  fit_stabiliser(reference);
+  Pipeline next = *this;  // a failed fit leaves this pipeline as it was
+  next.fit_stabiliser(reference);
   std::vector<MotionClip> stabilised;
   stabilised.reserve(takes.size());
-  for (const auto& take : takes) stabilised.push_back(prepare(take).stabilised);
-  fit_features(stabilised);
+  for (const auto& take : takes) stabilised.push_back(next.prepare(take).stabilised);
+  next.fit_features(stabilised);
+  *this = std::move(next);
 }
 
 MatrixXd Pipeline::encode(const MotionClip& stabilised) const {
