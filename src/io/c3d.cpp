@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "c3d_detail.hpp"
+#include "mapped_file.hpp"
 #include "text_util.hpp"
 #include "fetrans/io/atomic_file.hpp"
 
@@ -247,8 +248,8 @@ void decode_frames(const Bytes& bytes, const Layout& L, MatrixXd& xyz, MatrixXf*
 
 C3dFile read(const std::string& path, const C3dReadOptions& options, bool keep_everything) {
   validate(options);
-  const std::string data = read_file(path);
-  Bytes bytes(path, data);
+  const io_detail::MappedFile data(path);
+  Bytes bytes(path, data.data(), data.size());
   Parsed parsed = parse_structure(bytes, options);
   const Layout& L = parsed.layout;
 
@@ -462,6 +463,7 @@ std::string encode(const MotionClip& clip, const C3dFile& file, const C3dWriteOp
   std::copy(parameter_section.begin(), parameter_section.end(), out.begin() + kBlock);
 
   const double inverse_scale = 1.0 / scale;
+  const bool has_residuals = file.residuals.size() > 0;
   std::uint8_t* data = bytes + (data_block - 1) * kBlock;
   for (Index t = 0; t < frames; ++t) {
     std::uint8_t* frame = data + t * frame_bytes;
@@ -469,9 +471,12 @@ std::string encode(const MotionClip& clip, const C3dFile& file, const C3dWriteOp
       std::uint8_t* p = frame + m * 4 * word;
       const double x = clip.data(t, 3 * m), y = clip.data(t, 3 * m + 1), z = clip.data(t, 3 * m + 2);
       const bool gap = !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z);
-      double residual = file.residuals.size() > 0 ? file.residuals(t, m) : 0.0;
-      if (!(residual >= 0.0)) residual = 0.0;  // the coordinates say the point was seen
-      const int residual_word = gap ? -1 : static_cast<int>(std::min(255.0, std::round(residual * inverse_scale)));
+      int residual_word = gap ? -1 : 0;
+      if (!gap && has_residuals) {
+        const double r = file.residuals(t, m) * inverse_scale;
+        // r < 0 or NaN: the coordinates say the point was seen, so 0. r >= 0 rounds half up.
+        residual_word = r >= 0.0 ? static_cast<int>(std::min(255.0, r + 0.5)) : 0;
+      }
       if (is_float) {
         c3d_detail::store_le32(p, c3d_detail::float_to_bits(gap ? 0.0f : static_cast<float>(x)));
         c3d_detail::store_le32(p + 4, c3d_detail::float_to_bits(gap ? 0.0f : static_cast<float>(y)));
@@ -480,7 +485,7 @@ std::string encode(const MotionClip& clip, const C3dFile& file, const C3dWriteOp
       } else {
         const double v[3] = {x, y, z};
         for (int a = 0; a < 3; ++a) {
-          const double q = gap ? 0.0 : std::round(v[a] * inverse_scale);
+          const double q = gap ? 0.0 : std::nearbyint(v[a] * inverse_scale);
           if (q < -32768.0 || q > 32767.0)
             throw InvalidArgument(where + ": marker " + clip.marker_names[m] + " in frame " +
                                   std::to_string(t) + " (" + std::to_string(v[a]) +

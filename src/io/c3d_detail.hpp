@@ -75,8 +75,8 @@ struct Decode {
 /// the byte offset.
 class Bytes {
  public:
-  Bytes(const std::string& path, const std::string& data)
-      : path_(path), p_(reinterpret_cast<const std::uint8_t*>(data.data())), n_(data.size()) {}
+  Bytes(const std::string& path, const unsigned char* data, std::size_t size)
+      : path_(path), p_(data), n_(size) {}
 
   const std::string& path() const { return path_; }
   std::int64_t size() const { return static_cast<std::int64_t>(n_); }
