@@ -235,15 +235,16 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
 
   const Index no = model.output_dims(), nh = model.hidden_units(), dx = model.history_dims();
   const Index batch_rows = std::min<Index>(cp.batch_size, static_cast<Index>(train_frames.size()));
-  // Chunks depend on the batch size only (about 32 rows each), never on the thread count.
-  const Index n_chunks = (batch_rows + 31) / 32;
+  // Chunks depend on the batch size only (at most 50 rows each: two for the default batch of
+  // 100), never on the thread count.
+  const Index n_chunks = (batch_rows + 49) / 50;
   std::vector<detail::CdChunk<Scalar>> chunks(static_cast<std::size_t>(n_chunks));
   for (auto& ws : chunks) {
     ws.grad = IotrbmGradient<Scalar>::zeros(no, nh, dx);
     ws.streams.reserve(static_cast<std::size_t>((batch_rows + n_chunks - 1) / n_chunks));
   }
   auto velocity = IotrbmGradient<Scalar>::zeros(no, nh, dx);
-  auto total = IotrbmGradient<Scalar>::zeros(no, nh, dx);
+  IotrbmGradient<Scalar> total = velocity;
   // Row-wise step sizes of A = [C P; D Q]: the first No rows are C and P.
   Vector<Scalar> rate_a(no + nh);
   rate_a.head(no).setConstant(static_cast<Scalar>(cp.learning_rate_autoregressive));
@@ -284,8 +285,9 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
                          static_cast<std::uint64_t>(batch), first, chunks[static_cast<std::size_t>(k)]);
       });
       // Fixed-order reduction.
-      total.set_zero();
-      for (Index k = 0; k < used_chunks; ++k) {
+      total = chunks[0].grad;
+      squared_error += chunks[0].squared_error;
+      for (Index k = 1; k < used_chunks; ++k) {
         total += chunks[static_cast<std::size_t>(k)].grad;
         squared_error += chunks[static_cast<std::size_t>(k)].squared_error;
       }

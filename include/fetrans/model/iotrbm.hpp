@@ -53,7 +53,6 @@ struct IotrbmGradient {
   Vector<Scalar> b;  ///< No + Nh
   /// Zero gradient of the given shapes.
   static IotrbmGradient zeros(Index output_dims, Index hidden_units, Index history_dims);
-  void set_zero();
   IotrbmGradient& operator+=(const IotrbmGradient& other);
 };
 
@@ -177,8 +176,8 @@ class Iotrbm {
   VectorS b_;
 };
 
-/// Samples H(i, j) ~ Bernoulli(Pr(i, j)), row i from streams[i] (Nh uniforms per row, in column
-/// order). @param Pr  #rows × Nh   @param H  resized to #rows × Nh
+/// Samples H(i, j) ~ Bernoulli(Pr(i, j)), row i from streams[i] (one 32-bit draw per unit, in
+/// column order). @param Pr  #rows × Nh   @param H  resized to #rows × Nh
 template <class Scalar>
 void sample_bernoulli(const Matrix<Scalar>& Pr, RandomStream* streams, Matrix<Scalar>& H);
 
