@@ -5,6 +5,7 @@
 #include "fetrans/baselines/trivial.hpp"
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/json.hpp"
+#include "fetrans/model/iotrbm_model.hpp"
 
 namespace fetrans {
 
@@ -39,6 +40,7 @@ std::unique_ptr<SequenceModel> sequence_model_from_json(const nlohmann::json& j)
   const auto& kind = required_field(j, "kind", "model");
   if (!kind.is_string()) throw InvalidArgument("model: 'kind' must be a string");
   const auto name = kind.get<std::string>();
+  if (name == "iotrbm") return std::make_unique<IotrbmModel>(IotrbmModel::from_json(j));
   if (name == "lr") return std::make_unique<LrModel>(LrModel::from_json(j));
   if (name == "ar") return std::make_unique<ArModel>(ArModel::from_json(j));
   if (name == "mlp") return std::make_unique<MlpModel>(MlpModel::from_json(j));
