@@ -335,6 +335,13 @@ void NoiseFloor::add(const SynthTake& take) {
   }
 }
 
+void NoiseFloor::add_from(const NoiseFloor& other) {
+  emotional_sum_ += other.emotional_sum_;
+  emotional_frames_ += other.emotional_frames_;
+  all_sum_ += other.all_sum_;
+  all_frames_ += other.all_frames_;
+}
+
 double NoiseFloor::value() const {
   if (emotional_frames_ > 0) return std::sqrt(emotional_sum_ / emotional_frames_);
   return all_frames_ > 0 ? std::sqrt(all_sum_ / all_frames_) : 0.0;

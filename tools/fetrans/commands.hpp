@@ -7,5 +7,6 @@
 namespace fetrans::cli {
 
 void setup_info(CLI::App& app);
+void setup_synth(CLI::App& app);
 
 }  // namespace fetrans::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fetrans ") + fetrans::version());
   app.require_subcommand(1);
   fetrans::cli::setup_info(app);
+  fetrans::cli::setup_synth(app);
 
   try {
     app.parse(argc, argv);

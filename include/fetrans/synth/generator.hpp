@@ -160,6 +160,8 @@ SynthCorpus generate_corpus(const SynthParams& params);
 class NoiseFloor {
  public:
   void add(const SynthTake& take);
+  /// Adds what another accumulator has seen (for per-thread accumulators).
+  void add_from(const NoiseFloor& other);
   double value() const;
 
  private:
