@@ -159,6 +159,20 @@ TEST(Generator, ZeroWGeneratesLikeTheArBaseline) {
   EXPECT_EIGEN_NEAR(generated, ar, 1e-10);
 }
 
+// Float generation follows double generation in deterministic mode (float rounding, ~1e-7
+// relative per operation, grows over 20 frames of feedback; 1e-4 leaves a wide margin).
+TEST(Generator, FloatFollowsDouble) {
+  const auto model = random_model(2, 3, 4, 2, 2, test_seed());
+  const auto data = random_sequences(2, 3, {20}, 6);
+  const Iotrbm<float> model_f = Iotrbm<float>::from_json(nlohmann::json::parse(model.to_json().dump()));
+  GeneratorParams p;
+  p.deterministic = true;
+  const MatrixXd d = Generator<double>(model, p).generate(data)[0];
+  const MatrixXf f = Generator<float>(model_f, p)
+                         .generate({data.input(0).cast<float>()}, {data.output(0).topRows(2).cast<float>()})[0];
+  EXPECT_EIGEN_NEAR(f.cast<double>(), d, 1e-4);
+}
+
 TEST(Generator, RejectsMismatchedShapes) {
   const auto model = random_model(2, 3, 4, 2, 2, test_seed());
   const Generator<double> gen(model, stochastic(1));
