@@ -47,8 +47,10 @@ double C3dParameter::number(Index i) const {
 }
 
 std::uint16_t C3dParameter::uint16(Index i) const {
-  if (type != C3dType::Int16) return static_cast<std::uint16_t>(number(i));
-  return static_cast<std::uint16_t>(static_cast<std::int16_t>(number(i)));
+  const double v = number(i);
+  if (type == C3dType::Int16) return static_cast<std::uint16_t>(static_cast<std::int16_t>(v));
+  // A count stored as a byte or a float: clamped, since casting out-of-range floats is undefined.
+  return !(v > 0) ? 0 : v >= 65535 ? 65535 : static_cast<std::uint16_t>(v);
 }
 
 std::vector<std::string> C3dParameter::strings() const {
