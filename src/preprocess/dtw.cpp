@@ -22,6 +22,17 @@ void check_finite(const Eigen::Ref<const MatrixXd>& X, const char* name) {
 
 enum : std::uint8_t { kDiagonal = 0, kFromAbove = 1, kFromLeft = 2 };
 
+// Central differences, one-sided at the ends; zero for a single frame.
+MatrixXd differences(const Eigen::Ref<const MatrixXd>& X) {
+  const Index n = X.rows();
+  MatrixXd d = MatrixXd::Zero(n, X.cols());
+  if (n < 2) return d;
+  d.middleRows(1, n - 2) = 0.5 * (X.bottomRows(n - 2) - X.topRows(n - 2));
+  d.row(0) = X.row(1) - X.row(0);
+  d.row(n - 1) = X.row(n - 1) - X.row(n - 2);
+  return d;
+}
+
 }  // namespace
 
 DtwResult dtw(const Eigen::Ref<const MatrixXd>& x, const Eigen::Ref<const MatrixXd>& y,
@@ -65,8 +76,11 @@ DtwResult dtw(const Eigen::Ref<const MatrixXd>& x, const Eigen::Ref<const Matrix
   // Local costs by blocks of rows through one matrix product: ‖a−b‖² = ‖a‖² + ‖b‖² − 2a·b,
   // on data centred by x's mean to keep the cancellation small. The block is stored
   // transposed (one column per x frame) so that a row of the DP reads it contiguously.
-  const RowVectorXd centre = x.colwise().mean();
-  const MatrixXd xc = x.rowwise() - centre, yc = y.rowwise() - centre;
+  MatrixXd xc = params.derivative ? differences(x) : MatrixXd(x);
+  MatrixXd yc = params.derivative ? differences(y) : MatrixXd(y);
+  const RowVectorXd centre = xc.colwise().mean();
+  xc.rowwise() -= centre;
+  yc.rowwise() -= centre;
   const VectorXd xn = xc.rowwise().squaredNorm(), yn = yc.rowwise().squaredNorm();
   constexpr Index kBlock = 64;
   MatrixXd cost_block;

@@ -46,10 +46,17 @@ GapReport fill_gaps(MotionClip& clip, const GapParams& params) {
   const Index n = clip.frames();
   const int d = clip.dims;
   for (const Gap& gap : find_gaps(clip)) {
-    const bool at_edge = gap.first == 0 || gap.last == n - 1;
-    if (at_edge || gap.length() > params.max_gap) {
+    const bool at_start = gap.first == 0, at_end = gap.last == n - 1;
+    if ((at_start && at_end) || gap.length() > params.max_gap) {
       clip.data.block(gap.first, gap.marker * d, gap.length(), d).setConstant(NAN);
       report.unfilled.push_back(gap);
+      continue;
+    }
+    if (at_start || at_end) {  // nothing on one side: hold the nearest valid position
+      const Index from = at_start ? gap.last + 1 : gap.first - 1;
+      for (Index t = gap.first; t <= gap.last; ++t)
+        clip.data.block(t, gap.marker * d, 1, d) = clip.data.block(from, gap.marker * d, 1, d);
+      report.filled.push_back(gap);
       continue;
     }
     // Two valid frames on each side where the neighbours are valid (cubic), else one.

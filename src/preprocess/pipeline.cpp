@@ -1,6 +1,7 @@
 #include "fetrans/preprocess/pipeline.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "detail.hpp"
 #include "fetrans/core/errors.hpp"
@@ -62,6 +63,19 @@ void Pipeline::fit_stabiliser(const MotionClip& reference) {
   stabiliser_.fit(filled);
   marker_names_ = reference.marker_names;
   dims_ = reference.dims;
+  find_stable();
+}
+
+void Pipeline::find_stable() {
+  stable_.clear();
+  for (const auto& name : stabiliser_.roles().stable) {
+    const auto it = std::find_if(marker_names_.begin(), marker_names_.end(), [&](const auto& n) {
+      return n == name || strip_subject_prefix(n) == strip_subject_prefix(name);
+    });
+    if (it == marker_names_.end())
+      throw InvalidArgument("Pipeline: stable marker '" + name + "' is not in the marker set");
+    stable_.push_back(static_cast<Index>(it - marker_names_.begin()));
+  }
 }
 
 PreparedTake Pipeline::prepare(const MotionClip& take) const {
@@ -69,9 +83,19 @@ PreparedTake Pipeline::prepare(const MotionClip& take) const {
   PreparedTake out;
   MotionClip clip = in_pipeline_order(take, marker_names_, dims_, "Pipeline::prepare");
   out.gaps = fill_gaps(clip, params_.gaps);
+  // A stable marker may stay missing (the others give the pose); any other marker may not.
+  std::vector<Index> moving;
+  for (Index m = 0; m < clip.markers(); ++m)
+    if (std::find(stable_.begin(), stable_.end(), m) == stable_.end()) moving.push_back(m);
   require_no_gaps(clip, "Pipeline::prepare (after gap filling with max_gap " +
-                            std::to_string(params_.gaps.max_gap) + ")");
+                            std::to_string(params_.gaps.max_gap) + ")", moving);
   StabiliseResult s = stabiliser_.apply(clip);
+  // In head coordinates a stable marker sits at its reference position: fill what is left.
+  for (std::size_t k = 0; k < stable_.size(); ++k) {
+    auto block = s.clip.marker(stable_[k]);
+    for (Index t = 0; t < block.rows(); ++t)
+      if (std::isnan(block(t, 0))) block.row(t) = stabiliser_.reference().row(static_cast<Index>(k));
+  }
   out.stabilised = std::move(s.clip);
   out.pose = std::move(s.pose);
   out.interpolated_poses = std::move(s.interpolated);
@@ -201,6 +225,7 @@ Pipeline Pipeline::from_json(const nlohmann::json& j) {
   } catch (const nlohmann::json::exception&) {
     throw InvalidArgument(owner + ": markers must be an array of names and dims an integer");
   }
+  p.find_stable();
   if (p.dims_ != p.stabiliser_.reference().cols() ||
       static_cast<Index>(p.marker_names_.size()) * p.dims_ != p.pca_.dims() ||
       p.pca_.n_components() != p.normaliser_.dims())

@@ -149,6 +149,28 @@ TEST(Dtw, OpenEndStopsWhereTheMatchEnds) {
   EXPECT_EQ(dtw(x, y).path.back()[1], 159);  // closed end: y's last frame is matched
 }
 
+TEST(Dtw, DerivativeDtwIgnoresAnOffset) {
+  const MatrixXd x = signal_at(VectorXd::LinSpaced(120, 0, 595));  // 5 time units per frame
+  const MatrixXd y = x.array() + 0.8;  // the same motion under a held offset
+  DtwParams params;
+  params.derivative = true;
+  const DtwResult r = dtw(x, y, params);
+  EXPECT_NEAR(r.cost, 0.0, 1e-9);
+  for (const auto& cell : r.path) EXPECT_EQ(cell[0], cell[1]);
+  EXPECT_GT(dtw(x, y).cost, 1.0);  // matching values pays for the offset
+
+  // Under a 20% warp with the offset, matching changes still finds the timing.
+  const std::vector<std::array<double, 2>> knots{{0, 0}, {60, 72}, {119, 139}};
+  VectorXd ty(140);
+  for (Index j = 0; j < 140; ++j) ty[j] = 5 * through(knots, static_cast<double>(j), 1, 0);
+  const MatrixXd warped = signal_at(ty).array() + 0.8;
+  const VectorXd map = dtw_time_map(dtw(x, warped, params), 120);
+  double worst = 0;
+  for (Index i = 0; i < 120; ++i)
+    worst = std::max(worst, std::abs(map[i] - through(knots, static_cast<double>(i), 0, 1)));
+  EXPECT_LE(worst, 2.0);
+}
+
 TEST(Dtw, NarrowBandOnVeryUnequalLengthsStillGivesAValidPath) {
   RandomStream rng(testing::test_seed(), {12});
   MatrixXd x(10, 2), y(100, 2);

@@ -65,17 +65,27 @@ TEST(Gaps, CubicFillFollowsCurvesBetterThanLinear) {
   EXPECT_LT(cubic_error, 0.25);
 }
 
-TEST(Gaps, LongAndEdgeGapsAreReportedAndLeft) {
+TEST(Gaps, EdgeGapsHoldTheNearestPosition) {
+  const MotionClip truth = two_markers();
+  MotionClip clip = truth;
+  clip.data.block(0, 0, 2, 3).setConstant(NAN);   // at the start
+  clip.data.block(37, 3, 3, 3).setConstant(NAN);  // at the end
+  const GapReport report = fill_gaps(clip);
+  EXPECT_EQ(report.filled.size(), 2u);
+  EXPECT_EIGEN_NEAR(clip.data.block(0, 0, 2, 3), truth.data.block(2, 0, 1, 3).replicate(2, 1), 0.0);
+  EXPECT_EIGEN_NEAR(clip.data.block(37, 3, 3, 3), truth.data.block(36, 3, 1, 3).replicate(3, 1), 0.0);
+}
+
+TEST(Gaps, LongGapsAreReportedAndLeft) {
   MotionClip clip = two_markers();
-  clip.data.block(0, 0, 2, 3).setConstant(NAN);    // at the start
-  clip.data.block(10, 3, 12, 3).setConstant(NAN);  // longer than max_gap
-  clip.data.block(38, 3, 2, 3).setConstant(NAN);   // at the end
+  clip.data.block(0, 0, 22, 3).setConstant(NAN);   // at the start, longer than max_gap (20)
+  clip.data.block(10, 3, 22, 3).setConstant(NAN);  // longer than max_gap
   const GapReport report = fill_gaps(clip);
   EXPECT_TRUE(report.filled.empty());
-  ASSERT_EQ(report.unfilled.size(), 3u);
+  ASSERT_EQ(report.unfilled.size(), 2u);
   EXPECT_EQ(report.unfilled[1].marker_name, "CURVE");
   EXPECT_EQ(report.unfilled[1].first, 10);
-  EXPECT_EQ(report.unfilled[1].last, 21);
+  EXPECT_EQ(report.unfilled[1].last, 31);
   EXPECT_TRUE(std::isnan(clip.data(15, 4)));
   try {
     require_no_gaps(clip, "Pipeline::prepare");
@@ -83,14 +93,19 @@ TEST(Gaps, LongAndEdgeGapsAreReportedAndLeft) {
   } catch (const InvalidArgument& e) {
     EXPECT_STREQ(e.what(),
                  "Pipeline::prepare: take 'gappy.c3d' has NaN left in marker 'LINE' at frames "
-                 "0-1 (3 gap(s) in all)");
+                 "0-21 (2 gap(s) in all)");
   }
   EXPECT_NO_THROW(require_no_gaps(two_markers(), "check"));
+  MotionClip lost = two_markers();
+  lost.data.middleCols(3, 3).setConstant(NAN);  // missing throughout: nothing to fill from
+  GapParams any;
+  any.max_gap = 1000;
+  EXPECT_EQ(fill_gaps(lost, any).unfilled.size(), 1u);
 }
 
 TEST(Gaps, ParamsAreDeclaredOnce) {
   GapParams p;
-  EXPECT_EQ(params_to_json(p).dump(), R"({"max_gap":10,"interpolation":"cubic"})");
+  EXPECT_EQ(params_to_json(p).dump(), R"({"max_gap":20,"interpolation":"cubic"})");
   set_param(p, "interpolation", "linear");
   EXPECT_EQ(p.interpolation, Interpolation::Linear);
   p.max_gap = -1;

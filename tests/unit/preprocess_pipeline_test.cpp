@@ -194,10 +194,21 @@ TEST(Pipeline, GapsAreFilledOrRefusedWithTheirPlace) {
   ASSERT_EQ(prepared.gaps.filled.size(), 1u);
   EXPECT_EQ(prepared.gaps.filled[0].marker_name, "FACE5");
   EXPECT_TRUE(prepared.stabilised.data.allFinite());
-  gappy.data.block(60, 7 * 3, 15, 3).setConstant(NAN);  // longer than max_gap (10)
+  gappy.data.block(60, 7 * 3, 25, 3).setConstant(NAN);  // longer than max_gap (20)
   EXPECT_EQ(error_of([&] { pipeline.transform(gappy); }),
-            "Pipeline::prepare (after gap filling with max_gap 10): take 'synthetic/take1.c3d' "
-            "has NaN left in marker 'FACE7' at frames 60-74 (1 gap(s) in all)");
+            "Pipeline::prepare (after gap filling with max_gap 20): take 'synthetic/take1.c3d' "
+            "has NaN left in marker 'FACE7' at frames 60-84 (1 gap(s) in all)");
+  // A stable marker lost for long: the pose comes from the others, and the marker is put at
+  // its reference position in head coordinates.
+  MotionClip skull = train[1];
+  skull.data.block(30, 0, 40, 3).setConstant(NAN);
+  const PreparedTake held = pipeline.prepare(skull);
+  EXPECT_EIGEN_NEAR(held.stabilised.data.block(50, 0, 1, 3), pipeline.stabiliser().reference().row(0),
+                    0.0);
+  // Only 3 stable markers left, each within the noise of its reference position: the pose,
+  // hence the face, moves by at most a few tenths of a millimetre.
+  EXPECT_LT((held.stabilised.data - pipeline.prepare(train[1]).stabilised.data).cwiseAbs().maxCoeff(),
+            0.5);
 }
 
 TEST(Pipeline, DegenerateTrainingDataIsRefusedClearly) {

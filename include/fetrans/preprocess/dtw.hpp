@@ -15,6 +15,7 @@ namespace fetrans {
 struct DtwParams {
   double band;
   bool open_end;
+  bool derivative;
   FETRANS_PARAMS(DtwParams)
   template <class V>
   void visit(V&& v) {
@@ -24,6 +25,9 @@ struct DtwParams {
           .help("Sakoe-Chiba half-width as a fraction of the longer sequence; 0: no band"));
     v(param("open_end", open_end, false)
           .help("let the path end anywhere in the last row (y may run past the end of x)"));
+    v(param("derivative", derivative, false)
+          .help("match frame-to-frame changes instead of values (derivative DTW): insensitive "
+                "to offsets such as a held expression"));
   }
 };
 
@@ -39,6 +43,8 @@ struct DtwResult {
 /// path weights always sum to #x + #y frames covered. With a band, only the cells within
 /// band·max(n, m) of the diagonal from (0, 0) to (n−1, m−1) are computed and stored (widened to
 /// the minimum that keeps the band connected); the path memory is one byte per stored cell.
+/// With params.derivative, each frame is replaced by its central difference (Keogh and Pazzani
+/// 2001, "Derivative dynamic time warping"; one-sided at the ends) before matching.
 /// @param x  n × #dims, one row per frame (the neutral take: its end is always matched)
 /// @param y  m × #dims (the emotional take; its end is free when params.open_end)
 /// Throws ShapeError for empty inputs or different #dims, InvalidArgument for non-finite values.

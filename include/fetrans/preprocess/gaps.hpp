@@ -1,7 +1,7 @@
 #pragma once
 /// @file gaps.hpp
-/// Gap filling: markers lost for a few frames (occlusion) are bridged in time; longer gaps,
-/// and gaps at either end of a take, are reported and left as NaN.
+/// Gap filling: markers lost for a few frames (occlusion) are bridged in time (held at the
+/// nearest valid position at either end of a take); longer gaps are reported and left as NaN.
 
 #include <string>
 #include <vector>
@@ -19,7 +19,7 @@ struct GapParams {
   FETRANS_PARAMS(GapParams)
   template <class V>
   void visit(V&& v) {
-    v(param("max_gap", max_gap, 10).min(0).help("longest gap (frames) that is filled"));
+    v(param("max_gap", max_gap, 20).min(0).help("longest gap (frames) that is filled"));
     v(param("interpolation", interpolation, Interpolation::Cubic)
           .choices({{"linear", Interpolation::Linear}, {"cubic", Interpolation::Cubic}})
           .help("how a gap is bridged in time, per marker"));
@@ -35,8 +35,8 @@ struct Gap {
   Index length() const { return last - first + 1; }
 };
 
-/// What fill_gaps did: the gaps it bridged and those it left (longer than max_gap, or touching
-/// the first or last frame, where there is nothing to interpolate from on one side).
+/// What fill_gaps did: the gaps it bridged and those it left (longer than max_gap, or a marker
+/// missing in every frame).
 struct GapReport {
   std::vector<Gap> filled;
   std::vector<Gap> unfilled;
@@ -47,7 +47,8 @@ std::vector<Gap> find_gaps(const MotionClip& clip);
 
 /// Fills the gaps of at most params.max_gap frames in place, each marker's axes interpolated in
 /// time from the frames around the gap (linear, or a cubic through two frames on each side where
-/// they exist). A marker with a gap in some but not all of its axes counts as missing there.
+/// they exist); a gap at the start or the end of the take holds the nearest valid position. A
+/// marker with a gap in some but not all of its axes counts as missing there.
 GapReport fill_gaps(MotionClip& clip, const GapParams& params = GapParams());
 
 /// Throws InvalidArgument naming the take, the marker and its first missing frame range if any

@@ -53,7 +53,8 @@ class Pipeline {
   void fit_stabiliser(const MotionClip& reference);
   /// Gap fill and stabilise. Throws InvalidArgument naming the take when its marker set differs
   /// from the pipeline's (a take with the same markers in another order is reordered), or when
-  /// a gap is left after filling (naming the marker and the frames).
+  /// a gap is left after filling in a marker that is not stable (naming the marker and the
+  /// frames). A stable marker still missing is put at its reference position once stabilised.
   PreparedTake prepare(const MotionClip& take) const;
   void fit_features(const std::vector<MotionClip>& stabilised);
 
@@ -85,9 +86,11 @@ class Pipeline {
 
  private:
   void check_stage(const char* who, bool ready, const char* what) const;
+  void find_stable();  // stable_ from the stabiliser's roles and the marker set
 
   PipelineParams params_;
   std::vector<std::string> marker_names_;
+  std::vector<Index> stable_;  ///< column-block indices of the stable markers
   int dims_ = 3;
   Stabiliser stabiliser_;
   Pca pca_;
