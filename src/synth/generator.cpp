@@ -240,7 +240,7 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
 
   auto head_rng = detail::stream(seed, Purpose::HeadMotion, take_key);
   const double head_scale = params_.head_motion * (1.0 + (profile.head_motion - 1.0) * intensity);
-  HeadPose pose = head_motion(frames, fps, head_scale, nods, head_rng);
+  HeadTrajectory pose = head_motion(frames, fps, head_scale, nods, head_rng);
   MatrixXd clean = apply_pose(head_fixed, pose);
 
   auto noise_rng = detail::stream(seed, Purpose::Noise, take_key);
@@ -257,7 +257,7 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
     floor_ms = (unpredictable.squaredNorm() + noise.squaredNorm()) / static_cast<double>(clean.size());
   } else {
     // The (x, y) projection of the world positions; the floor in the same coordinates.
-    HeadPose turn = pose;
+    HeadTrajectory turn = pose;
     turn.translation.setZero();
     const MatrixXd unpredictable_world = apply_pose(unpredictable, turn);
     motion.data.resize(frames, kMarkerCount * 2);

@@ -13,7 +13,7 @@ using detail::kPi;
 using detail::Wiggle;
 constexpr double kDeg = kPi / 180.0;
 
-void check(const MatrixXd& m, const HeadPose& pose, const char* what) {
+void check(const MatrixXd& m, const HeadTrajectory& pose, const char* what) {
   if (m.rows() != pose.frames() || m.cols() % 3 != 0)
     throw ShapeError(std::string(what) + ": positions are " + std::to_string(m.rows()) + "x" +
                      std::to_string(m.cols()) + " for a pose of " + std::to_string(pose.frames()) +
@@ -22,12 +22,12 @@ void check(const MatrixXd& m, const HeadPose& pose, const char* what) {
 
 }  // namespace
 
-Eigen::Matrix3d HeadPose::rotation_matrix(Index t) const {
+Eigen::Matrix3d HeadTrajectory::rotation_matrix(Index t) const {
   return Eigen::Quaterniond(rotation(t, 0), rotation(t, 1), rotation(t, 2), rotation(t, 3))
       .toRotationMatrix();
 }
 
-HeadPose head_motion(Index frames, double fps, double scale, const std::vector<Nod>& nods,
+HeadTrajectory head_motion(Index frames, double fps, double scale, const std::vector<Nod>& nods,
                      RandomStream& rng) {
   // Resting pose in the capture volume: where the subject sits and looks.
   const Eigen::Vector3d rest_angles(4.0 * rng.normal(), 5.0 * rng.normal(), 2.0 * rng.normal());
@@ -36,7 +36,7 @@ HeadPose head_motion(Index frames, double fps, double scale, const std::vector<N
   const Wiggle tx(rng, 0.05, 0.4), ty(rng, 0.05, 0.4), tz(rng, 0.05, 0.4);
   // Rotation about the top of the neck, below and behind the face.
   const Eigen::Vector3d pivot(0.0, -110.0, -50.0);
-  HeadPose pose;
+  HeadTrajectory pose;
   pose.rotation.resize(frames, 4);
   pose.translation.resize(frames, 3);
   for (Index f = 0; f < frames; ++f) {
@@ -59,7 +59,7 @@ HeadPose head_motion(Index frames, double fps, double scale, const std::vector<N
   return pose;
 }
 
-MatrixXd apply_pose(const MatrixXd& head, const HeadPose& pose) {
+MatrixXd apply_pose(const MatrixXd& head, const HeadTrajectory& pose) {
   check(head, pose, "apply_pose");
   MatrixXd out(head.rows(), head.cols());
   const Index markers = head.cols() / 3;
@@ -72,7 +72,7 @@ MatrixXd apply_pose(const MatrixXd& head, const HeadPose& pose) {
   return out;
 }
 
-MatrixXd remove_pose(const MatrixXd& world, const HeadPose& pose) {
+MatrixXd remove_pose(const MatrixXd& world, const HeadTrajectory& pose) {
   check(world, pose, "remove_pose");
   MatrixXd out(world.rows(), world.cols());
   const Index markers = world.cols() / 3;

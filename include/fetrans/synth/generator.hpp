@@ -98,7 +98,7 @@ std::string take_id(const TakeSpec& spec);
 
 /// The ground truth of one take.
 struct SynthTruth {
-  HeadPose head_pose;                   ///< world = R · head-fixed + T, per frame
+  HeadTrajectory head_pose;                   ///< world = R · head-fixed + T, per frame
   std::vector<LabelInterval> phones;    ///< true phone times ("" = silence), seconds
   std::vector<LabelInterval> words;     ///< true word times ("" = silence), seconds
   std::string neutral_twin;             ///< id of the neutral take of the same sentence

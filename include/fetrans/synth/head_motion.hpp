@@ -11,7 +11,7 @@
 namespace fetrans::synth {
 
 /// The head pose of each frame: world = R(t) · head + T(t).
-struct HeadPose {
+struct HeadTrajectory {
   MatrixXd rotation;     ///< #frames × 4, unit quaternion (w, x, y, z)
   MatrixXd translation;  ///< #frames × 3, mm
 
@@ -28,15 +28,15 @@ struct Nod {
 
 /// Smooth random head motion for one take.
 /// @param scale  1 = about 2 degrees and 5 mm of motion around a random resting pose
-HeadPose head_motion(Index frames, double fps, double scale, const std::vector<Nod>& nods,
+HeadTrajectory head_motion(Index frames, double fps, double scale, const std::vector<Nod>& nods,
                      RandomStream& rng);
 
 /// Applies the pose to head-fixed positions.
 /// @param head  #frames × (#markers · 3), head-fixed frame
 /// @return      #frames × (#markers · 3), world frame
-MatrixXd apply_pose(const MatrixXd& head, const HeadPose& pose);
+MatrixXd apply_pose(const MatrixXd& head, const HeadTrajectory& pose);
 
 /// The inverse of apply_pose: world positions back into the head-fixed frame.
-MatrixXd remove_pose(const MatrixXd& world, const HeadPose& pose);
+MatrixXd remove_pose(const MatrixXd& world, const HeadTrajectory& pose);
 
 }  // namespace fetrans::synth
