@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -241,6 +242,22 @@ TEST(CdTrainer, ProgressCallbackReportsAndCancels) {
   EXPECT_EQ(result.validation_rms.size(), 3u);
   EXPECT_GE(result.best_epoch, 1);
   EXPECT_LE(result.best_epoch, 3);
+}
+
+// Early stopping returns the best validation epoch's model: with patience 2 and up to 300
+// epochs the validation RMS stops improving long before the end.
+TEST(CdTrainer, EarlyStoppingKeepsTheBestValidationEpoch) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 4, 40, 9);
+  CdParams p = quick_params();
+  p.epochs = 300;
+  p.patience = 2;
+  const auto result = CdTrainer<double>(small_params(3, 2, 2), p).train(data);
+  ASSERT_EQ(result.stop, StopReason::EarlyStopped);
+  EXPECT_EQ(result.best_epoch, result.epochs_run - 2);
+  ASSERT_EQ(result.validation_rms.size(), static_cast<std::size_t>(result.epochs_run));
+  const auto best = std::min_element(result.validation_rms.begin(), result.validation_rms.end());
+  EXPECT_EQ(best - result.validation_rms.begin(), result.best_epoch - 1);
 }
 
 TEST(CdTrainer, RejectsDataWithoutTrainingFrames) {
