@@ -87,8 +87,8 @@ TEST(TransferPipeline, PairsAreAlignedByTheirLabelsToTheTrueTimeMap) {
   // phones that only the knots' linear pieces approximate: measured 0.11 frame; bound 0.25.
   EXPECT_LT(worst_true_labels, 0.25);
   // Through the aligner-style labels (boundary jitter of a few ms to tens of ms, like a forced
-XX
-  // 100 fps; the bounds leave a little room: RMS < 1.5 frames, worst < 6 frames.
+  // aligner's), the map is off by the jitter: measured (seed 11) RMS 1.16 frames, worst 4.66
+  // frames at 100 fps; the bounds leave a little room: RMS < 1.5 frames, worst < 6 frames.
   EXPECT_LT(rms, 1.5) << "worst " << worst;
   EXPECT_LT(worst, 6.0) << "rms " << rms;
 }
