@@ -358,6 +358,8 @@ void Stabiliser::fit(const MotionClip& neutral) {
 StabiliseResult Stabiliser::apply(const MotionClip& take) const {
   if (!fitted()) throw InvalidArgument("Stabiliser::apply: the stabiliser has not been fitted");
   take.validate();
+  if (take.frames() == 0)
+    throw InvalidArgument("Stabiliser::apply: " + take_name(take) + " has no frames");
   if (take.dims != dims_)
     throw ShapeError("Stabiliser::apply: " + take_name(take) + " has " +
                      std::to_string(take.dims) + "D markers but the reference is " +

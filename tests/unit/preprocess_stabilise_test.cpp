@@ -301,6 +301,12 @@ TEST(Stabilise, BadInputNamesTheTakeAndTheMarker) {
   other.marker_names[2] = "RENAMED";
   EXPECT_EQ(error_of([&] { s.apply(other); }),
             "Stabiliser::apply: take 'synthetic/happy.c3d' has no marker 'STABLE2'");
+  EXPECT_EQ(error_of([&] { s.apply(other.select({})); }),
+            "Stabiliser::apply: take 'synthetic/happy.c3d' has no marker 'STABLE0'");
+  MotionClip empty = take.clip;
+  empty.data.resize(0, empty.data.cols());
+  EXPECT_EQ(error_of([&] { s.apply(empty); }),
+            "Stabiliser::apply: take 'synthetic/neutral.c3d' has no frames");
   // Every stable marker lost: nothing to interpolate from.
   other = take.clip;
   for (Index m = 0; m < 5; ++m) other.data.middleCols(3 * m, 3).setConstant(NAN);
