@@ -59,6 +59,102 @@ void make_intervals(const std::vector<Segment>& segs, const Sentence& sentence, 
   }
 }
 
+// Boundaries as a forced aligner finds them: off by about a frame (sd 12 ms), on its 10 ms
+// grid, in order, the first and last kept.
+VectorXd aligner_boundaries(const VectorXd& bounds, RandomStream& rng) {
+  VectorXd aligned = bounds;
+  const Index n = aligned.size();
+  const double end = bounds[n - 1];
+  for (Index i = 1; i + 1 < n; ++i) {
+    const double jittered = std::round((bounds[i] + 0.012 * rng.normal()) * 100.0) / 100.0;
+    aligned[i] = std::clamp(jittered, aligned[i - 1] + 0.01, end - 0.01 * static_cast<double>(n - 1 - i));
+  }
+  return aligned;
+}
+
+struct Expression {
+  MatrixXd controls;       // #frames × kControlCount
+  std::vector<Nod> nods;   // head nods on stressed syllables
+};
+
+// The tonic expression (slowly fluctuating, a little stronger on stressed syllables) and the
+// prosodic gestures: on each stressed syllable a brow gesture and a nod, each with the
+// emotion's probability (interpolated from neutral by intensity).
+Expression expression_controls(const std::vector<Segment>& segs, const VectorXd& bounds, Index frames,
+                               double fps, Emotion emotion, double intensity, double expressivity,
+                               RandomStream& tonic_rng, RandomStream& prosody_rng) {
+  const EmotionProfile& profile = emotion_profile(emotion);
+  const EmotionProfile& calm = emotion_profile(Emotion::Neutral);
+  auto towards = [&](double neutral_value, double emotional_value) {
+    return std::max(0.0, neutral_value + (emotional_value - neutral_value) * intensity);
+  };
+  Expression out;
+  out.controls = MatrixXd::Zero(frames, kControlCount);
+  const Wiggle fluctuation(tonic_rng, 0.1, 0.5);
+  const double flash_p = towards(calm.brow_flash_rate, profile.brow_flash_rate);
+  const double nod_p = towards(calm.nod_rate, profile.nod_rate);
+  const ControlVector flash = intensity > 0 ? profile.flash : calm.flash;
+  auto time = [fps](Index f) { return static_cast<double>(f) / fps; };
+  auto first_frame = [fps](double t) { return std::max<Index>(0, static_cast<Index>(t * fps)); };
+  std::vector<double> stress_times;
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    if (!segs[i].stressed) continue;
+    const double onset = bounds[static_cast<Index>(i)];
+    const double centre = 0.5 * (onset + bounds[static_cast<Index>(i) + 1]);
+    stress_times.push_back(centre);
+    const bool has_flash = prosody_rng.bernoulli(flash_p);
+    const double flash_amp = 0.4 * (0.7 + 0.6 * prosody_rng.uniform());
+    const bool has_nod = prosody_rng.bernoulli(nod_p);
+    const double nod_amp = 1.5 * (0.6 + 0.8 * prosody_rng.uniform()) * (1.0 + 0.5 * profile.arousal * intensity);
+    if (has_flash)
+      for (Index f = first_frame(onset - 0.15); f < frames && time(f) < onset + 0.25; ++f)
+        out.controls.row(f) += flash_amp * pulse(time(f), onset + 0.05, 0.35) * flash.transpose();
+    if (has_nod) out.nods.push_back({centre, 0.4, nod_amp});
+  }
+  const ControlVector tonic = profile.tonic * (intensity * expressivity);
+  if (!tonic.isZero()) {
+    VectorXd level = 1.0 + 0.12 * fluctuation.sample(frames, fps).array();
+    for (double c : stress_times)
+      for (Index f = first_frame(c - 0.2); f < frames && time(f) < c + 0.2; ++f)
+        level[f] += 0.15 * pulse(time(f), c, 0.4);
+    out.controls += level * tonic.transpose();
+  }
+  return out;
+}
+
+// Spontaneous gestures: blinks (a Poisson process, 80 ms closing and 150 ms opening), brief
+// expressions (about one in eight seconds) and a slow drift of brows, corners and cheeks.
+MatrixXd spontaneous_controls(Index frames, double fps, double blink_rate, RandomStream& rng) {
+  MatrixXd out = MatrixXd::Zero(frames, kControlCount);
+  const double duration = static_cast<double>(frames) / fps;
+  auto time = [fps](Index f) { return static_cast<double>(f) / fps; };
+  auto first_frame = [fps](double t) { return std::max<Index>(0, static_cast<Index>(t * fps)); };
+  for (double t = -std::log(rng.uniform()) / blink_rate; t < duration;
+       t += 0.4 - std::log(rng.uniform()) / blink_rate) {
+    const double amp = 0.9 + 0.1 * rng.uniform();
+    for (Index f = first_frame(t); f < frames && time(f) < t + 0.23; ++f) {
+      const double dt = time(f) - t;
+      const double closing = std::sin(0.5 * kPi * std::clamp(dt / 0.08, 0.0, 1.0));
+      const double opening = std::cos(0.5 * kPi * std::clamp((dt - 0.08) / 0.15, 0.0, 1.0));
+      const double v = dt < 0.08 ? closing * closing : opening * opening;
+      out(f, C(Control::Blink)) = std::max(out(f, C(Control::Blink)), amp * v);
+    }
+  }
+  const Control brief[] = {Control::InnerBrowRaise, Control::OuterBrowRaise, Control::CornerPull,
+                           Control::BrowLower, Control::CheekRaise, Control::UpperLipRaise};
+  for (double t = -std::log(rng.uniform()) / 0.12; t < duration; t += -std::log(rng.uniform()) / 0.12) {
+    const Control c = brief[rng.below(6)];
+    const double amp = 0.15 + 0.2 * rng.uniform(), width = 0.4 + 0.6 * rng.uniform();
+    for (Index f = first_frame(t - width / 2); f < frames && time(f) < t + width / 2; ++f)
+      out(f, C(c)) += amp * pulse(time(f), t, width);
+  }
+  const Wiggle drift_brow(rng, 0.1, 0.4), drift_corner(rng, 0.1, 0.4), drift_cheek(rng, 0.1, 0.4);
+  out.col(C(Control::InnerBrowRaise)) += 0.04 * drift_brow.sample(frames, fps);
+  out.col(C(Control::CornerPull)) += 0.04 * drift_corner.sample(frames, fps);
+  out.col(C(Control::CheekRaise)) += 0.03 * drift_cheek.sample(frames, fps);
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& synth_preset_names() {
@@ -126,13 +222,10 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
   const EmotionProfile& profile = emotion_profile(emotion);
   const EmotionProfile& calm = emotion_profile(Emotion::Neutral);
   const double intensity = emotion == Emotion::Neutral ? 0.0 : params_.intensity;
-  // Rates interpolate between neutral speech and the emotion at full intensity.
-  auto towards = [&](double neutral_value, double emotional_value) {
-    return std::max(0.0, neutral_value + (emotional_value - neutral_value) * intensity);
+  auto take_stream = [&](Purpose purpose) {
+    return detail::stream(seed, purpose, static_cast<std::uint64_t>(spec.speaker),
+                          static_cast<std::uint64_t>(spec.sentence), static_cast<std::uint64_t>(emotion));
   };
-  const std::uint64_t take_key = (static_cast<std::uint64_t>(spec.speaker) << 40) ^
-                                 (static_cast<std::uint64_t>(spec.sentence) << 8) ^
-                                 static_cast<std::uint64_t>(emotion);
 
   SynthTake take;
   take.spec = spec;
@@ -153,75 +246,18 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
   const MatrixXd articulation =
       articulation_curves(segs, durations, fps, frames, emotional_gain(emotion, intensity, style));
 
-  // Expression: tonic (slowly fluctuating, stronger on stressed syllables) and prosodic
-  // gestures, both tied to this take's syllables; spontaneous gestures apart.
-  MatrixXd expression = MatrixXd::Zero(frames, kControlCount);
-  MatrixXd spontaneous = MatrixXd::Zero(frames, kControlCount);
-  std::vector<Nod> nods;
-  {
-    auto tonic_rng = detail::stream(seed, Purpose::Tonic, take_key);
-    const Wiggle fluctuation(tonic_rng, 0.1, 0.5);
-    auto prosody_rng = detail::stream(seed, Purpose::Prosody, take_key);
-    const double flash_p = towards(calm.brow_flash_rate, profile.brow_flash_rate);
-    const double nod_p = towards(calm.nod_rate, profile.nod_rate);
-    const ControlVector flash = intensity > 0 ? profile.flash : calm.flash;
-    std::vector<double> stress_times;
-    for (std::size_t i = 0; i < segs.size(); ++i) {
-      if (!segs[i].stressed) continue;
-      const double onset = bounds[static_cast<Index>(i)];
-      const double centre = 0.5 * (onset + bounds[static_cast<Index>(i) + 1]);
-      stress_times.push_back(centre);
-      const bool has_flash = prosody_rng.bernoulli(flash_p);
-      const double flash_amp = 0.4 * (0.7 + 0.6 * prosody_rng.uniform());
-      const bool has_nod = prosody_rng.bernoulli(nod_p);
-      const double nod_amp = 1.5 * (0.6 + 0.8 * prosody_rng.uniform()) * (1.0 + 0.5 * profile.arousal * intensity);
-      if (has_flash)
-        for (Index f = std::max<Index>(0, static_cast<Index>((onset - 0.15) * fps));
-             f < frames && static_cast<double>(f) / fps < onset + 0.25; ++f)
-          expression.row(f) += flash_amp * pulse(static_cast<double>(f) / fps, onset + 0.05, 0.35) * flash.transpose();
-      if (has_nod) nods.push_back({centre, 0.4, nod_amp});
-    }
-    const ControlVector tonic = profile.tonic * (intensity * style.expressivity);
-    if (!tonic.isZero()) {
-      VectorXd level = 1.0 + 0.12 * fluctuation.sample(frames, fps).array();
-      for (double c : stress_times)
-        for (Index f = std::max<Index>(0, static_cast<Index>((c - 0.2) * fps));
-             f < frames && static_cast<double>(f) / fps < c + 0.2; ++f)
-          level[f] += 0.15 * pulse(static_cast<double>(f) / fps, c, 0.4);
-      expression += level * tonic.transpose();
-    }
-
-    // Spontaneous: blinks, occasional brief expressions, slow drift. Unpredictable.
-    auto rng = detail::stream(seed, Purpose::Spontaneous, take_key);
-    const double duration = static_cast<double>(frames) / fps;
-    const double blink_rate = towards(calm.blink_rate, profile.blink_rate);
-    for (double t = -std::log(rng.uniform()) / blink_rate; t < duration;
-         t += 0.4 - std::log(rng.uniform()) / blink_rate) {
-      const double amp = 0.9 + 0.1 * rng.uniform();
-      for (Index f = std::max<Index>(0, static_cast<Index>(t * fps));
-           f < frames && static_cast<double>(f) / fps < t + 0.23; ++f) {
-        const double dt = static_cast<double>(f) / fps - t;
-        const double closing = std::sin(0.5 * kPi * std::clamp(dt / 0.08, 0.0, 1.0));
-        const double opening = std::cos(0.5 * kPi * std::clamp((dt - 0.08) / 0.15, 0.0, 1.0));
-        const double v = dt < 0.08 ? closing * closing : opening * opening;
-        spontaneous(f, C(Control::Blink)) = std::max(spontaneous(f, C(Control::Blink)), amp * v);
-      }
-    }
-    const Control brief[] = {Control::InnerBrowRaise, Control::OuterBrowRaise, Control::CornerPull,
-                             Control::BrowLower, Control::CheekRaise, Control::UpperLipRaise};
-    for (double t = -std::log(rng.uniform()) / 0.12; t < duration; t += -std::log(rng.uniform()) / 0.12) {
-      const Control c = brief[rng.below(6)];
-      const double amp = 0.15 + 0.2 * rng.uniform(), width = 0.4 + 0.6 * rng.uniform();
-      for (Index f = std::max<Index>(0, static_cast<Index>((t - width / 2) * fps));
-           f < frames && static_cast<double>(f) / fps < t + width / 2; ++f)
-        spontaneous(f, C(c)) += amp * pulse(static_cast<double>(f) / fps, t, width);
-    }
-    const Wiggle drift_brow(rng, 0.1, 0.4), drift_corner(rng, 0.1, 0.4), drift_cheek(rng, 0.1, 0.4);
-    spontaneous.col(C(Control::InnerBrowRaise)) += 0.04 * drift_brow.sample(frames, fps);
-    spontaneous.col(C(Control::CornerPull)) += 0.04 * drift_corner.sample(frames, fps);
-    spontaneous.col(C(Control::CheekRaise)) += 0.03 * drift_cheek.sample(frames, fps);
-    spontaneous *= params_.spontaneous;
-  }
+  // Expression (tonic and prosodic gestures, tied to this take's syllables) and the
+  // spontaneous gestures, which nothing in the neutral twin predicts.
+  auto tonic_rng = take_stream(Purpose::Tonic);
+  auto prosody_rng = take_stream(Purpose::Prosody);
+  Expression expressive = expression_controls(segs, bounds, frames, fps, emotion, intensity,
+                                              style.expressivity, tonic_rng, prosody_rng);
+  const MatrixXd& expression = expressive.controls;
+  auto spontaneous_rng = take_stream(Purpose::Spontaneous);
+  const double blink_rate =
+      std::max(0.05, calm.blink_rate + (profile.blink_rate - calm.blink_rate) * intensity);
+  const MatrixXd spontaneous =
+      params_.spontaneous * spontaneous_controls(frames, fps, blink_rate, spontaneous_rng);
 
   const MatrixXd controls = combine_controls(articulation, expression + spontaneous);
   MatrixXd head_fixed = rig.deform(controls);
@@ -229,7 +265,7 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
   MatrixXd unpredictable = head_fixed - rig.deform(combine_controls(articulation, expression));
   // Stable markers slide a little on the skin (a few tenths of a millimetre).
   {
-    auto rng = detail::stream(seed, Purpose::SkinSlide, take_key);
+    auto rng = take_stream(Purpose::SkinSlide);
     for (Index m : stable_markers())
       for (int a = 0; a < 3; ++a) {
         const VectorXd v = 0.25 * params_.spontaneous * Wiggle(rng, 0.1, 0.6).sample(frames, fps);
@@ -238,12 +274,12 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
       }
   }
 
-  auto head_rng = detail::stream(seed, Purpose::HeadMotion, take_key);
+  auto head_rng = take_stream(Purpose::HeadMotion);
   const double head_scale = params_.head_motion * (1.0 + (profile.head_motion - 1.0) * intensity);
-  HeadTrajectory pose = head_motion(frames, fps, head_scale, nods, head_rng);
+  HeadTrajectory pose = head_motion(frames, fps, head_scale, expressive.nods, head_rng);
   MatrixXd clean = apply_pose(head_fixed, pose);
 
-  auto noise_rng = detail::stream(seed, Purpose::Noise, take_key);
+  auto noise_rng = take_stream(Purpose::Noise);
   const MatrixXd noise = marker_noise(frames, clean.cols(), params_.noise_mm, noise_rng);
   const int dims = params_.dims;
   MotionClip& motion = take.motion;
@@ -268,10 +304,10 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
     }
     floor_ms = sum / static_cast<double>(motion.data.size());
   }
-  auto gap_rng = detail::stream(seed, Purpose::Gaps, take_key);
+  auto gap_rng = take_stream(Purpose::Gaps);
   add_gaps(motion.data, dims, fps, params_.gap_rate, gap_rng);
   if (params_.swaps) {
-    auto swap_rng = detail::stream(seed, Purpose::Swaps, take_key);
+    auto swap_rng = take_stream(Purpose::Swaps);
     add_swaps(motion.data, dims, fps, swap_rng);
   }
 
@@ -291,20 +327,13 @@ SynthTake SynthGenerator::generate(const TakeSpec& spec) const {
   truth.clean = std::move(clean);
   truth.controls = controls;
 
-  // Labels as a forced aligner writes them: boundaries off by about a frame, on a 10 ms grid.
-  {
-    auto rng = detail::stream(seed, Purpose::Aligner, take_key);
-    VectorXd aligned = bounds;
-    const double end = bounds[bounds.size() - 1];
-    for (Index i = 1; i + 1 < aligned.size(); ++i) {
-      const double jittered = std::round((bounds[i] + 0.012 * rng.normal()) * 100.0) / 100.0;
-      aligned[i] = std::clamp(jittered, aligned[i - 1] + 0.01, end - 0.01 * static_cast<double>(aligned.size() - 1 - i));
-    }
-    std::vector<LabelInterval> phones, words;
-    make_intervals(segs, sentence, aligned, phones, words);
-    take.phones = {"phones", false, std::move(phones)};
-    take.words = {"words", false, std::move(words)};
-  }
+  // Labels as a forced aligner writes them.
+  auto aligner_rng = take_stream(Purpose::Aligner);
+  const VectorXd aligned = aligner_boundaries(bounds, aligner_rng);
+  std::vector<LabelInterval> phones, words;
+  make_intervals(segs, sentence, aligned, phones, words);
+  take.phones = {"phones", false, std::move(phones)};
+  take.words = {"words", false, std::move(words)};
   return take;
 }
 
