@@ -236,7 +236,7 @@ void MlpModel::fit(const SequenceSet<double>& train) {
   VectorXd best = theta;
   double best_validation = std::numeric_limits<double>::infinity();
   int since_best = 0;
-  const double decay = params_.weight_decay;
+  const double decay = params_.mlp_weight_decay;
   auto objective = [&](const VectorXd& t, VectorXd* g) { return network_.objective(t, X, Y, decay, g); };
   auto on_iterate = [&](int, const VectorXd& t, double value) {
     objective_history_.push_back(value);
@@ -247,12 +247,12 @@ void MlpModel::fit(const SequenceSet<double>& train) {
       best_validation = validation;
       best = t;
       since_best = 0;
-    } else if (++since_best >= params_.patience) {
+    } else if (++since_best >= params_.mlp_patience) {
       return false;
     }
     return true;
   };
-  theta = minimise_conjugate_gradient(objective, theta, params_.max_iterations, on_iterate);
+  theta = minimise_conjugate_gradient(objective, theta, params_.mlp_iterations, on_iterate);
   theta_ = Xv.rows() == 0 ? theta : best;
   if (!theta_.allFinite()) throw NumericalError(owner + ": the weights became non-finite");
 }

@@ -110,7 +110,7 @@ TEST(MlpModel, JsonRoundTripAndDeterminism) {
   SequenceSet<double> train(2, 2);
   for (int n = 0; n < 5; ++n) train.add(normal_matrix(30, 2, rng), normal_matrix(30, 2, rng));
   MlpParams p;
-  p.max_iterations = 20;
+  p.mlp_iterations = 20;
   MlpModel first(p), second(p);
   first.fit(train);
   second.fit(train);

@@ -113,6 +113,34 @@ TEST(ParamFlags, BadValuesNameTheFlagOrTheFileAndKey) {
   }
 }
 
+struct OtherParams {
+  int batch_size;
+  int epochs;
+  FETRANS_PARAMS(OtherParams)
+  template <class V>
+  void visit(V&& v) {
+    v(param("batch_size", batch_size, 50).min(1).help("the same name in another struct"));
+    v(param("epochs", epochs, 3).min(1).help("epochs"));
+  }
+};
+
+TEST(ParamFlags, ASharedNameIsOneFlagThatSetsEveryStruct) {
+  FlagParams a;
+  OtherParams b;
+  ParamFlags flags;
+  CLI::App app{"test"};
+  flags.add(&app, a, "A");
+  flags.add(&app, b, "B");
+  std::vector<std::string> args{"7", "--batch-size"};
+  app.parse(args);
+  flags.apply();
+  EXPECT_EQ(a.batch_size, 7);
+  EXPECT_EQ(b.batch_size, 7);
+  EXPECT_EQ(b.epochs, 3);
+  const auto effective = flags.effective();
+  EXPECT_EQ(effective.size(), 5u);  // batch_size once
+}
+
 TEST(ParamFlags, MalformedOrMissingConfigFiles) {
   const auto config = write_file("broken.json", "{\n  \"batch_size\": 10,\n  oops\n}");
   try {

@@ -29,6 +29,10 @@ std::string ParamFlags::flag_name(const std::string& param_name) {
 }
 
 void ParamFlags::add_entry(CLI::App* cmd, ParamEntry entry, const std::string& group) {
+  if (!find(entry.name).empty()) {  // already a flag: it will set this struct's field too
+    entries_.push_back(std::move(entry));
+    return;
+  }
   std::string help = entry.description + " [default: " + entry.default_text;
   if (!entry.range_text.empty()) help += "; " + entry.range_text;
   help += "]";
@@ -56,10 +60,11 @@ void ParamFlags::add_config_option(CLI::App* cmd) {
       ->type_name("FILE.json");
 }
 
-ParamEntry* ParamFlags::find(const std::string& name) {
+std::vector<ParamEntry*> ParamFlags::find(const std::string& name) {
+  std::vector<ParamEntry*> found;
   for (auto& entry : entries_)
-    if (entry.name == name) return &entry;
-  return nullptr;
+    if (entry.name == name) found.push_back(&entry);
+  return found;
 }
 
 void ParamFlags::apply() {
@@ -69,12 +74,12 @@ void ParamFlags::apply() {
       throw InvalidArgument(config_path_ + ": expected a JSON object of parameters, got " +
                             config.dump());
     for (auto it = config.begin(); it != config.end(); ++it) {
-      ParamEntry* entry = find(it.key());
-      if (!entry)
+      const auto entries = find(it.key());
+      if (entries.empty())
         throw InvalidArgument(config_path_ + ": unknown parameter '" + it.key() +
                               "' for this command");
       try {
-        entry->set_json(*it);
+        for (ParamEntry* entry : entries) entry->set_json(*it);
       } catch (const InvalidArgument& e) {
         throw InvalidArgument(config_path_ + ": " + e.what());
       }
@@ -82,7 +87,7 @@ void ParamFlags::apply() {
   }
   for (const auto& [name, text] : given_) {
     try {
-      find(name)->set_text(text);
+      for (ParamEntry* entry : find(name)) entry->set_text(text);
     } catch (const InvalidArgument& e) {
       throw InvalidArgument(flag_name(name) + ": " + e.what());
     }
@@ -91,7 +96,8 @@ void ParamFlags::apply() {
 
 nlohmann::ordered_json ParamFlags::effective() const {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const auto& entry : entries_) j[entry.name] = entry.get_json();
+  for (const auto& entry : entries_)
+    if (!j.contains(entry.name)) j[entry.name] = entry.get_json();
   return j;
 }
 

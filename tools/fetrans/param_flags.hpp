@@ -41,7 +41,8 @@ class ParamFlags {
 
  private:
   void add_entry(CLI::App* cmd, ParamEntry entry, const std::string& group);
-  ParamEntry* find(const std::string& name);
+  /// Every entry called `name` (several when structs share the name).
+  std::vector<ParamEntry*> find(const std::string& name);
 
   std::vector<ParamEntry> entries_;
   std::vector<std::pair<std::string, std::string>> given_;  // (parameter, text) in flag order

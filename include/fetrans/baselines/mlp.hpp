@@ -20,10 +20,10 @@ struct MlpParams {
   MlpActivation activation;
   int input_order;
   int output_order;
-  int max_iterations;
-  double weight_decay;
+  int mlp_iterations;
+  double mlp_weight_decay;
   double validation_fraction;
-  int patience;
+  int mlp_patience;
   std::int64_t seed;
   FETRANS_PARAMS(MlpParams)
   template <class V>
@@ -34,14 +34,14 @@ struct MlpParams {
           .help("hidden nonlinearity"));
     v(param("input_order", input_order, 4).min(1).max(1000).help("input window N (frames)"));
     v(param("output_order", output_order, 6).min(1).max(1000).help("output history M (frames)"));
-    v(param("max_iterations", max_iterations, 300).min(1).max(1000000)
-          .help("conjugate-gradient iterations (line searches) at most"));
-    v(param("weight_decay", weight_decay, 1e-4).min(0.0)
-          .help("L2 penalty on the weight matrices (not the biases)"));
+    v(param("mlp_iterations", mlp_iterations, 300).min(1).max(1000000)
+          .help("conjugate-gradient iterations (line searches) of the MLP at most"));
+    v(param("mlp_weight_decay", mlp_weight_decay, 1e-4).min(0.0)
+          .help("L2 penalty on the MLP's weight matrices (not the biases)"));
     v(param("validation_fraction", validation_fraction, 0.1).min(0.0).max(0.9)
           .help("fraction of training sequences held out for early stopping (0: none)"));
-    v(param("patience", patience, 20).min(1)
-          .help("iterations without a better validation error before stopping"));
+    v(param("mlp_patience", mlp_patience, 20).min(1)
+          .help("MLP iterations without a better validation error before stopping"));
     v(param("seed", seed, std::int64_t{1}).min(0).help("seed of the initial weights and the validation split"));
   }
 };
