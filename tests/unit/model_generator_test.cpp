@@ -52,7 +52,7 @@ GeneratorParams stochastic(int runs) {
 TEST(Generator, SeedsFromTheTrueFramesAndIsRepeatable) {
   const auto model = random_model(2, 3, 4, 4, 6, test_seed());
   const auto data = random_sequences(2, 3, {30, 25}, 1);
-  const Generator<double> gen(model, stochastic(2));
+  const Generator<double> gen(model, stochastic(3));  // 3 runs: averaging must not touch the seeds
   ASSERT_EQ(gen.seed_frames(), 6);
   const auto a = gen.generate(data);
   const auto b = gen.generate(data);
@@ -62,7 +62,7 @@ TEST(Generator, SeedsFromTheTrueFramesAndIsRepeatable) {
   EXPECT_EQ(a[0], b[0]);
   EXPECT_EQ(a[1], b[1]);
   EXPECT_TRUE(a[0].allFinite());
-  auto other = stochastic(2);
+  auto other = stochastic(3);
   other.seed += 1;
   EXPECT_NE(Generator<double>(model, other).generate(data)[0], a[0]);
 }

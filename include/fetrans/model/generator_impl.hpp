@@ -136,8 +136,11 @@ std::vector<Matrix<Scalar>> Generator<Scalar>::generate(
   for (Index k = 0; k < count; ++k) {
     auto& mean = result[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
     mean = chains[static_cast<std::size_t>(k * runs)];
-    for (int r = 1; r < runs; ++r) mean += chains[static_cast<std::size_t>(k * runs + r)];
-    if (runs > 1) mean /= static_cast<Scalar>(runs);
+    // Average the generated frames only: the seed rows stay exactly as given.
+    const Index generated = std::max<Index>(0, mean.rows() - t0);
+    for (int r = 1; r < runs; ++r)
+      mean.bottomRows(generated) += chains[static_cast<std::size_t>(k * runs + r)].bottomRows(generated);
+    if (runs > 1) mean.bottomRows(generated) /= static_cast<Scalar>(runs);
   }
   return result;
 }
