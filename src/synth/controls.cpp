@@ -62,7 +62,6 @@ FaceRig::FaceRig(const Face& face) : face_(face) {
   const double mouth_x = 0.5 * (corner_l.x() + corner_r.x());
   const double half_width = 0.5 * (corner_l.x() - corner_r.x());
   const double mouth_y = 0.5 * (corner_l.y() + corner_r.y());
-  face_.mouth_y = mouth_y;
 
   const char* pair_names[5][2] = {{"UIN_C", "LIN_C"}, {"UIN_1_L", "LIN_1_L"}, {"UIN_2_L", "LIN_2_L"},
                                   {"UIN_1_R", "LIN_1_R"}, {"UIN_2_R", "LIN_2_R"}};

@@ -156,7 +156,6 @@ Face template_face() {
   Face face;
   face.rest = the_template().rest;
   face.jaw_pivot = Eigen::Vector3d(0.0, -20.0, 5.0);  // near the temporomandibular joints
-  face.mouth_y = -64.5;
   return face;
 }
 
@@ -191,7 +190,6 @@ Face speaker_face(std::uint64_t seed, int speaker) {
     if (!info[m].inner_lip && info[m].lip == LipSide::None) face.rest(m, 1) += dy;
   }
   face.jaw_pivot *= scale;
-  face.mouth_y *= scale * height;
 
   auto style_rng = detail::stream(seed, detail::Purpose::SpeakerStyle, static_cast<std::uint64_t>(speaker));
   face.style.jaw_gain = std::exp(0.12 * style_rng.normal());

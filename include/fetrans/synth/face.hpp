@@ -40,7 +40,6 @@ struct SpeakerStyle {
 struct Face {
   MatrixXd rest;            ///< #markers × 3, mm, head-fixed frame
   Eigen::Vector3d jaw_pivot;  ///< a point on the jaw's rotation axis (the axis is x), mm
-  double mouth_y = 0.0;     ///< height of the mouth corners at rest, mm
   SpeakerStyle style;
 };
 

@@ -101,7 +101,7 @@ struct SynthTruth {
   HeadTrajectory head_pose;                   ///< world = R · head-fixed + T, per frame
   std::vector<LabelInterval> phones;    ///< true phone times ("" = silence), seconds
   std::vector<LabelInterval> words;     ///< true word times ("" = silence), seconds
-  std::string neutral_twin;             ///< id of the neutral take of the same sentence
+  std::string neutral_twin;             ///< id of the neutral take of the same speaker and sentence (in the corpus when its emotions include neutral)
   VectorXd time_map;                    ///< #frames: the neutral twin's time (s) of each frame
   MatrixXd time_knots;                  ///< #boundaries × 2: (this take's time, twin's time), s
   double noise_floor_mm = 0.0;          ///< RMS (mm) of what no model can predict: noise, spontaneous gestures, skin slide
