@@ -8,12 +8,14 @@
 #include "fetrans/baselines/linear.hpp"
 #include "fetrans/baselines/trivial.hpp"
 #include "fetrans/eval/protocol.hpp"
+#include "fetrans/io/atomic_file.hpp"
 #include "fetrans/io/corpus.hpp"
 #include "fetrans/io/motion_io.hpp"
 #include "fetrans/model/iotrbm_model.hpp"
 #include "fetrans/synth/corpus_writer.hpp"
 #include "fetrans/synth/generator.hpp"
 #include "fetrans/transfer/prepare.hpp"
+#include "fetrans/transfer/transfer_model.hpp"
 #include "test_support.hpp"
 
 namespace fetrans {
@@ -126,6 +128,60 @@ TEST(TransferPipeline, EvaluationOnTheGeneratedCorpusRanksTheTrivialBaselinesLas
   // A learned linear map beats copying the neutral face: the corpus's emotion is not nothing.
   EXPECT_LT(result.over_splits(0, 0).mean, result.over_splits(0, 3).mean);
   EXPECT_GT(result.over_splits(0, 3).mean, 0.5);
+}
+
+TEST(TransferPipeline, TrainSaveLoadTransfer) {
+  const Corpus corpus = load_corpus(small_corpus());
+  PipelineParams pipeline;
+  pipeline.pca.n_components = 10;
+  const PreparedPairs prepared = prepare_pairs(corpus, "neutral", "happy", pipeline, AlignParams());
+  ModelChoice params;
+  params.training.epochs = 2;
+  params.generation.gibbs_steps = 3;
+  const auto dir = testing::fresh_temp_dir("transfer-model");
+  const MotionClip take = read_motion(corpus.path_of(pairs(corpus, "neutral", "happy")[0].from.motion_file));
+  for (const std::string kind : {"iotrbm", "ar", "lr"}) {
+    const TransferModel model = TransferModel::train(prepared, kind, params, "neutral", "happy");
+    EXPECT_EQ(model.metadata()["pairs"], 8);
+    const std::string path = (dir / (kind + ".json")).string();
+    model.save(path);
+    const TransferModel loaded = TransferModel::load(path);
+    loaded.save(path + ".again");
+    EXPECT_EQ(read_file(path), read_file(path + ".again")) << kind;  // the same bytes
+
+    const MotionClip out = loaded.transfer(take);
+    EXPECT_EQ(out.frames(), take.frames());
+    EXPECT_EQ(out.marker_names, prepared.input_side.marker_names());
+    EXPECT_DOUBLE_EQ(out.fps, take.fps);
+    EXPECT_TRUE(out.data.allFinite());
+    // The loaded model transfers exactly like the trained one (same seed).
+    EXPECT_EQ((model.transfer(take).data - out.data).norm(), 0.0) << kind;
+    const MotionClip with_head = loaded.transfer(take, {true, 1});
+    EXPECT_GT((with_head.data - out.data).norm(), 0.0);  // the head motion is back
+  }
+  MotionClip wrong = take.select({take.marker_names[0], take.marker_names[1], take.marker_names[2]});
+  EXPECT_THROW(TransferModel::load((dir / "lr.json").string()).transfer(wrong), InvalidArgument);
+}
+
+TEST(TransferPipeline, ModelFilesThatAreNotOursAreRefused) {
+  const auto dir = testing::fresh_temp_dir("model-files");
+  write_file_atomically((dir / "broken.json").string(), "{\"format\": \"fetrans-model\",");
+  EXPECT_THROW(TransferModel::load((dir / "broken.json").string()), ParseError);
+  write_file_atomically((dir / "other.json").string(), R"({"format": "something-else"})");
+  try {
+    TransferModel::load((dir / "other.json").string());
+    FAIL() << "no exception";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("not a fetrans model file"), std::string::npos) << e.what();
+  }
+  write_file_atomically((dir / "newer.json").string(), R"({"format": "fetrans-model", "version": 99})");
+  try {
+    TransferModel::load((dir / "newer.json").string());
+    FAIL() << "no exception";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("model format version 99 is newer"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(TransferModel::load((dir / "missing.json").string()), IoError);
 }
 
 }  // namespace

@@ -1,0 +1,154 @@
+#include "fetrans/transfer/transfer_model.hpp"
+
+#include <chrono>
+
+#include "fetrans/core/errors.hpp"
+#include "fetrans/core/json.hpp"
+#include "fetrans/core/version.hpp"
+#include "fetrans/io/atomic_file.hpp"
+
+namespace fetrans {
+
+namespace {
+
+SequenceSet<double> encode_pairs(const PreparedPairs& prepared, const Pipeline& input,
+                                 const Pipeline& output) {
+  SequenceSet<double> data(input.pca().n_components(), output.pca().n_components());
+  for (const auto& pair : prepared.pairs) data.add(input.encode(pair.neutral), output.encode(pair.emotional));
+  return data;
+}
+
+}  // namespace
+
+TransferModel TransferModel::train(const PreparedPairs& prepared, const std::string& kind,
+                                   const ModelChoice& params, const std::string& from,
+                                   const std::string& to) {
+  if (prepared.pairs.empty()) throw InvalidArgument("TransferModel::train: no training pairs");
+  const auto started = std::chrono::steady_clock::now();
+  TransferModel out;
+  out.from_ = from;
+  out.to_ = to;
+  out.input_side_ = prepared.input_side;
+  out.output_side_ = prepared.output_side;
+  std::vector<MotionClip> neutral, emotional;
+  Index frames = 0;
+  for (const auto& pair : prepared.pairs) {
+    neutral.push_back(pair.neutral);
+    emotional.push_back(pair.emotional);
+    frames += pair.neutral.frames();
+  }
+  out.input_side_.fit_features(neutral);
+  out.output_side_.fit_features(emotional);
+  const SequenceSet<double> data = encode_pairs(prepared, out.input_side_, out.output_side_);
+
+  const SplitContext context{out.input_side_, out.output_side_};
+  auto model = make_sequence_model(kind, params, &context);
+  model->fit(data);
+  if (model->output_order() > 0 || model->input_order() > 1) {
+    auto seeder = std::make_shared<LrModel>(params.lr);
+    seeder->fit(data);
+    out.seeder_ = std::move(seeder);
+  }
+  out.model_ = std::move(model);
+
+  std::size_t by_labels = 0;
+  for (const auto& line : prepared.alignment) by_labels += line.find(": labels") != std::string::npos;
+  out.metadata_["pairs"] = prepared.pairs.size();
+  out.metadata_["frames"] = frames;
+  out.metadata_["aligned_by_labels"] = by_labels;
+  out.metadata_["aligned_by_dtw"] = prepared.pairs.size() - by_labels;
+  out.metadata_["reference_take"] = prepared.reference_take;
+  out.metadata_["input_variance_kept"] = out.input_side_.pca().retained_variance_fraction();
+  out.metadata_["output_variance_kept"] = out.output_side_.pca().retained_variance_fraction();
+  out.metadata_["training_seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+MotionClip TransferModel::transfer(const MotionClip& neutral_take, const TransferOptions& options) const {
+  if (!model_) throw InvalidArgument("TransferModel::transfer: the model is not trained");
+  const PreparedTake prepared = input_side_.prepare(neutral_take);
+  const MatrixXd S = input_side_.encode(prepared.stabilised);
+  const Index needed = first_valid_time(model_->input_order(), model_->output_order());
+  const std::string name = neutral_take.source.empty() ? "the take" : neutral_take.source;
+  if (S.rows() <= needed)
+    throw InvalidArgument("TransferModel::transfer: " + name + " has " + std::to_string(S.rows()) +
+                          " frames; the model needs more than " + std::to_string(needed));
+  // Outside evaluation no true emotional frames exist: the LR seeder's prediction of the first
+  // frames from the input starts the model's output history.
+  MatrixXd initial(needed, output_side_.pca().n_components());
+  if (seeder_) initial = seeder_->predict_sequence(S, MatrixXd(0, initial.cols()), options.seed).topRows(needed);
+  const MatrixXd features = model_->predict_sequence(S, initial, options.seed);
+  MotionClip out = output_side_.inverse_transform(features, neutral_take.fps,
+                                                  options.keep_head_motion ? &prepared.pose : nullptr);
+  // Keep the take's spelling of each marker name (e.g. with its "Subject:" prefix).
+  for (auto& marker : out.marker_names) {
+    const Index m = neutral_take.find_marker(marker);
+    if (m >= 0) marker = neutral_take.marker_names[static_cast<std::size_t>(m)];
+  }
+  out.source = neutral_take.source;
+  return out;
+}
+
+nlohmann::ordered_json TransferModel::to_json() const {
+  if (!model_) throw InvalidArgument("TransferModel::to_json: the model is not trained");
+  nlohmann::ordered_json j;
+  j["format"] = kFormat;
+  j["version"] = kFormatVersion;
+  j["library_version"] = version();
+  j["from"] = from_;
+  j["to"] = to_;
+  j["metadata"] = metadata_;
+  j["input_pipeline"] = input_side_.to_json();
+  j["output_pipeline"] = output_side_.to_json();
+  j["model"] = model_->to_json();
+  j["seeder"] = seeder_ ? seeder_->to_json() : nlohmann::ordered_json();
+  return j;
+}
+
+TransferModel TransferModel::from_json(const nlohmann::json& j, const std::string& source) {
+  const auto& format = required_field(j, "format", source);
+  if (format != kFormat)
+    throw InvalidArgument(source + ": not a fetrans model file ('format' is " + format.dump() + ")");
+  const auto& version_field = required_field(j, "version", source);
+  if (!version_field.is_number_integer())
+    throw InvalidArgument(source + ": 'version' must be an integer");
+  if (version_field.get<int>() > kFormatVersion)
+    throw InvalidArgument(source + ": model format version " + version_field.dump() +
+                          " is newer than this fetrans (" + fetrans::version() + ") reads (" +
+                          std::to_string(kFormatVersion) + "); upgrade fetrans");
+  TransferModel out;
+  try {
+    out.from_ = required_field(j, "from", source).get<std::string>();
+    out.to_ = required_field(j, "to", source).get<std::string>();
+    out.metadata_ = required_field(j, "metadata", source);
+    out.input_side_ = Pipeline::from_json(required_field(j, "input_pipeline", source));
+    out.output_side_ = Pipeline::from_json(required_field(j, "output_pipeline", source));
+    out.model_ = sequence_model_from_json(required_field(j, "model", source));
+    const auto& seeder = required_field(j, "seeder", source);
+    if (!seeder.is_null()) out.seeder_ = std::make_shared<LrModel>(LrModel::from_json(seeder));
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(source + ": malformed model file: " + e.what());
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(source + ": " + e.what());
+  }
+  return out;
+}
+
+void TransferModel::save(const std::string& path) const {
+  write_file_atomically(path, to_json().dump() + "\n");
+}
+
+TransferModel TransferModel::load(const std::string& path) {
+  const std::string text = read_file(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ParseError(path, ParseError::ByteOffset{static_cast<std::int64_t>(e.byte)},
+                     "not a JSON model file");
+  }
+  return from_json(j, path);
+}
+
+}  // namespace fetrans
