@@ -1,4 +1,6 @@
 #include "fetrans/io/lab.hpp"
+#include "fetrans/io/label_io.hpp"
+#include "fetrans/io/textgrid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -85,6 +87,23 @@ TEST(Lab, WriteReadRoundTrip) {
   EXPECT_EQ(labels(back), labels(t));
   EXPECT_NEAR(back.intervals[1].end, 0.2851234, 0.5e-7);  // rounded to 100 ns
   EXPECT_THROW(write_lab(path, PhonemeTrack{{{0.0, 0.1, "two words"}}, ""}), InvalidArgument);
+}
+
+TEST(LabelIo, ReadPhonesByExtension) {
+  const auto dir = testing::fresh_temp_dir("label-io");
+  const PhonemeTrack t{{{0.0, 0.5, "sil"}, {0.5, 1.0, "AH0"}}, ""};
+  write_lab((dir / "a.lab").string(), t);
+  write_textgrid((dir / "a.TextGrid").string(), {{"phones", false, t.intervals}}, 0.0, 1.0);
+  EXPECT_EQ(labels(read_phones((dir / "a.lab").string())), labels(t));
+  const auto from_grid = read_phones((dir / "a.TextGrid").string());
+  EXPECT_EQ(labels(from_grid), labels(t));
+  EXPECT_EQ(from_grid.source, (dir / "a.TextGrid").string() + " (tier phones)");
+  try {
+    read_phones("x.srt");
+    FAIL() << "no exception";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "x.srt: unknown label file extension '.srt', expected .TextGrid or .lab");
+  }
 }
 
 }  // namespace
