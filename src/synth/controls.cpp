@@ -94,8 +94,10 @@ FaceRig::FaceRig(const Face& face) : face_(face) {
 
     set(m, Control::LipRound, {-0.30 * xr, 0.8 * vert * body, 5.0 * (1.0 - 0.3 * u * u)});
     set(m, Control::LipProtrude, {-0.08 * xr, 1.2 * vert * body, 5.5 * (1.0 - 0.2 * u * u)});
-    set(m, Control::LipSpread, {0.22 * xr, -0.4 * vert * body, -2.0 * u * u});
-    if (lower) set(m, Control::LabioDental, Eigen::Vector3d(0, 3.5, -3.5) * (1.0 - 0.5 * u * u));
+    // spread thins the lips: the outer contour moves towards the inner one
+    set(m, Control::LipSpread, {0.22 * xr, info[m].inner_lip ? 0.0 : -0.4 * vert * body, -2.0 * u * u});
+    // labiodental: the lower lip goes back under the upper teeth (and up, in deform_frame)
+    if (lower) set(m, Control::LabioDental, Eigen::Vector3d(0, 0, -3.5) * (1.0 - 0.5 * u * u));
     if (upper) set(m, Control::LabioDental, Eigen::Vector3d(0, 0.8, 0.5) * body);
     if (corner) set(m, Control::LabioDental, {0, 0.5, -0.5});
     if (upper) set(m, Control::UpperLipRaise, {0, 4.0 * (1.0 - 0.6 * u * u), 1.0});
@@ -175,9 +177,12 @@ FaceRig::FaceRig(const Face& face) : face_(face) {
                                      Eigen::Vector3d(0, -1.5, 0) * gauss(p, side(brow_in), 8.0));
     const double ge = gauss(p, side(eye), 8.0);
     set(m, Control::Squint, Eigen::Vector3d(0, -3.3 * std::tanh((p.y() - eye.y()) / 4.0), 0) * ge);
-    set(m, Control::Blink, Eigen::Vector3d(0, -10.0, 0.8) * gauss(p, side(lid_up), 5.0) +
-                               Eigen::Vector3d(0, 1.0, 0) * gauss(p, side(lid_lo), 5.0));
+    // The lids themselves close in deform_frame; the skin around follows a little.
+    if (info[m].group != "eyelids")
+      set(m, Control::Blink, Eigen::Vector3d(0, -10.0, 0.8) * gauss(p, side(lid_up), 5.0) +
+                                 Eigen::Vector3d(0, 1.0, 0) * gauss(p, side(lid_lo), 5.0));
   }
+  lids_ = {{{find("UPLID_L"), find("LOLID_L")}, {find("UPLID_R"), find("LOLID_R")}}};
   // The stable markers stay rigid by definition (their skin slide is added separately).
   for (Index m = 0; m < n; ++m)
     if (info[m].stable) {
@@ -224,17 +229,32 @@ void FaceRig::deform_frame(const ControlVector& a, double* p) const {
     p[m * 3 + 1] = pivot.y() + c * y - s * z;
     p[m * 3 + 2] = pivot.z() + s * y + c * z;
   }
+  // Blink: the upper lid comes down over what is left of the opening (whatever squint and
+  // cheek raise did), the lower lid rises a little; the lid margins stop 1 mm apart.
+  const double blink = std::clamp(a[static_cast<int>(Control::Blink)], 0.0, 1.0);
+  if (blink > 0)
+    for (const auto& [up, lo] : lids_) {
+      const double opening = std::max(0.0, p[up * 3 + 1] - p[lo * 3 + 1] - 1.0);
+      p[up * 3 + 1] -= blink * 0.9 * opening;
+      p[up * 3 + 2] += blink * 0.8;  // over the cornea
+      p[lo * 3 + 1] += blink * 0.1 * opening;
+    }
   // Closure: remove the part of each local lip gap beyond contact, the lower lip doing most.
+  // Labiodental: the lower lip alone rises to the upper teeth, just behind the upper lip,
+  // over what closure left of the gap.
   const double closure = contact(a[static_cast<int>(Control::LipClose)]);
-  if (closure <= 0) return;
+  const double labiodental = std::clamp(a[static_cast<int>(Control::LabioDental)], 0.0, 1.0);
+  if (closure <= 0 && labiodental <= 0) return;
   double excess[5];
   for (int k = 0; k < 5; ++k)
     excess[k] = std::max(0.0, p[inner_upper_[k] * 3 + 1] - p[inner_lower_[k] * 3 + 1] - rest_gap_[k]);
   for (Index m = 0; m < kMarkerCount; ++m) {
     const Index k = closure_pair_[m];
     if (k < 0 || closure_weight_[m] <= 0) continue;
-    const double share = upper_weight_[m] * -0.35 + (1.0 - upper_weight_[m]) * 0.65;
-    p[m * 3 + 1] += closure * closure_weight_[m] * share * excess[k];
+    const double upper = upper_weight_[m], lower = 1.0 - upper;
+    const double share = upper * -0.35 + lower * 0.65;
+    const double tuck = lower * labiodental * (1.0 - closure);
+    p[m * 3 + 1] += closure_weight_[m] * (closure * share + tuck) * excess[k];
   }
 }
 

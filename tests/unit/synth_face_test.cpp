@@ -144,6 +144,27 @@ TEST(SynthRig, ExpressiveControlsMoveTheirRegionsTheRightWay) {
   EXPECT_LT(pucker(0, marker("CORNER_L") * 3) - pucker(0, marker("CORNER_R") * 3), width - 8.0);
 }
 
+TEST(SynthRig, LidsAndLipsNeverCrossWhateverTheControls) {
+  const Face face = speaker_face(5, 0);
+  const FaceRig rig(face);
+  // Every control at its extreme, alone and all together, and the expressions that narrow
+  // the eyes during a blink (squint, cheek raise).
+  MatrixXd a = MatrixXd::Zero(kControlCount + 2, kControlCount);
+  for (int c = 0; c < kControlCount; ++c) a(c, c) = 1.0;
+  a.row(kControlCount).setOnes();
+  a(kControlCount + 1, static_cast<int>(Control::Blink)) = 1.0;
+  a(kControlCount + 1, static_cast<int>(Control::Squint)) = 1.0;
+  a(kControlCount + 1, static_cast<int>(Control::CheekRaise)) = 1.0;
+  const MatrixXd f = rig.deform(a);
+  for (Index t = 0; t < f.rows(); ++t) {
+    EXPECT_GE(f(t, marker("UPLID_L") * 3 + 1) - f(t, marker("LOLID_L") * 3 + 1), 1.0 - 1e-9) << t;
+    EXPECT_GE(f(t, marker("UPLID_R") * 3 + 1) - f(t, marker("LOLID_R") * 3 + 1), 1.0 - 1e-9) << t;
+    // lips: the inner contour keeps at least its contact separation minus 0.5 mm
+    const double contact = face.rest(marker("UIN_C"), 1) - face.rest(marker("LIN_C"), 1);
+    EXPECT_GE(f(t, marker("UIN_C") * 3 + 1) - f(t, marker("LIN_C") * 3 + 1), contact - 0.5) << t;
+  }
+}
+
 TEST(SynthRig, RejectsActivationsOfTheWrongWidth) {
   const FaceRig rig(template_face());
   try {

@@ -6,6 +6,7 @@
 /// paths are arcs), and lip closure brings the lips into contact whatever the jaw does.
 
 #include <array>
+#include <utility>
 #include <string>
 
 #include "fetrans/core/types.hpp"
@@ -68,6 +69,7 @@ class FaceRig {
   std::array<Index, 5> inner_upper_{}, inner_lower_{};  // inner lip pairs, same x
   Eigen::Matrix<Index, Eigen::Dynamic, 1> closure_pair_;  // nearest inner pair per marker, -1 none
   double rest_gap_[5] = {};  // inner lip separation at rest (contact), per pair
+  std::array<std::pair<Index, Index>, 2> lids_{};  // (upper, lower) lid markers, left and right
 };
 
 }  // namespace fetrans::synth
