@@ -203,7 +203,7 @@ MotionClip parse_csv(const std::string& bytes, const std::string& source, const 
       if (m < 0 && c != map.time_column) continue;
       const std::string_view cell = trim(cells[c]);
       double v = 0.0;
-      const bool missing = cell.empty() || lower(std::string(cell)) == "nan";
+      const bool missing = cell.empty() || text_detail::is_nan_cell(cell);
       if (!missing && !text_detail::parse_double(cell, v))
         throw fail("column " + std::to_string(c + 1) + " '" + names[c] + "': " +
                    (text_detail::is_non_finite_spelling(cell) ? "non-finite " : "not a number ") + "'" +

@@ -124,6 +124,12 @@ bool parse_double(std::string_view text, double& out) {
   return true;
 }
 
+bool is_nan_cell(std::string_view text) {
+  return text.size() == 3 && std::tolower(static_cast<unsigned char>(text[0])) == 'n' &&
+         std::tolower(static_cast<unsigned char>(text[1])) == 'a' &&
+         std::tolower(static_cast<unsigned char>(text[2])) == 'n';
+}
+
 bool is_non_finite_spelling(std::string_view text) {
   std::string t(trim(text));
   for (auto& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

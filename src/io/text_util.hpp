@@ -24,6 +24,9 @@ std::string_view trim(std::string_view text);
 /// and infinities, which callers report as errors).
 bool parse_double(std::string_view text, double& out);
 
+/// Whether `text` is "nan" in any case (a gap in CSV and TRC cells); no allocation.
+bool is_nan_cell(std::string_view text);
+
 /// Whether `text` (trimmed) spells NaN or an infinity, so that errors can say so.
 bool is_non_finite_spelling(std::string_view text);
 

@@ -95,7 +95,7 @@ MotionClip parse_trc(const std::string& bytes, const std::string& source) {
       for (int a = 0; a < 3; ++a) {
         const std::size_t c = static_cast<std::size_t>(2 + 3 * m + a);
         const std::string_view cell = c < cells.size() ? trim(cells[c]) : std::string_view();
-        if (cell.empty() || cell == "NaN" || cell == "nan" || cell == "NAN") continue;
+        if (cell.empty() || text_detail::is_nan_cell(cell)) continue;
         if (!text_detail::parse_double(cell, xyz[a]))
           throw fail(i, at_column(c) + " (" + clip.marker_names[m] + "): " +
                             (text_detail::is_non_finite_spelling(cell) ? "non-finite " : "not a number ") +
