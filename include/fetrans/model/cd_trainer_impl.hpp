@@ -54,9 +54,34 @@ template <class Scalar>
 struct CdChunk {
   Matrix<Scalar> O, X, hat, h_pos, h_sample, o_neg, h_neg, delta;
   std::vector<RandomStream> streams;
+  Eigen::ArrayXf radius, angle, noise;  // Box–Muller scratch of one row's history noise
   IotrbmGradient<Scalar> grad;
   double squared_error = 0.0;
 };
+
+/// Adds σ·N(0, 1) noise to the first `cols` entries of row i of X, from `rng`. Box–Muller on
+/// pairs of 24-bit uniforms in float precision, vectorised: the history noise is M·No draws per
+/// frame, which scalar log/sin/cos would make the most expensive part of a step at small Nh,
+/// and float precision is ample for noise of σ = 0.1.
+template <class Scalar>
+void add_history_noise(Matrix<Scalar>& X, Index i, Index cols, double sigma, RandomStream& rng,
+                       CdChunk<Scalar>& ws) {
+  const Index pairs = (cols + 1) / 2;
+  ws.radius.resize(pairs);
+  ws.angle.resize(pairs);
+  for (Index k = 0; k < pairs; ++k) {
+    ws.radius(k) = (static_cast<float>(rng() >> 8) + 0.5f) * 0x1.0p-24f;
+    ws.angle(k) = (static_cast<float>(rng() >> 8) + 0.5f) * 0x1.0p-24f;
+  }
+  ws.radius = (-2.0f * ws.radius.log()).sqrt() * static_cast<float>(sigma);
+  ws.angle *= 6.2831853f;
+  // Float to float first (vectorised); converting inside the expression would not be.
+  const Index rest = cols - pairs;  // the cosines fill the first `pairs` entries, sines the rest
+  ws.noise.resize(cols);
+  ws.noise.head(pairs) = ws.radius * ws.angle.cos();
+  ws.noise.tail(rest) = ws.radius.head(rest) * ws.angle.head(rest).sin();
+  X.row(i).head(cols) += ws.noise.template cast<Scalar>().matrix().transpose();
+}
 
 /// One CD-k pass over `count` frames (MODEL.md section 2, steps 1-5), leaving the summed
 /// statistics in chunk.grad and Σ‖O − O⁻‖² in chunk.squared_error.
@@ -74,10 +99,9 @@ void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const Sequenc
     ws.streams.emplace_back(seed, std::initializer_list<std::uint64_t>{
                                       kCdRow, epoch, batch, static_cast<std::uint64_t>(first_row + i)});
   // 1. Noise on the output history only; the same noisy X serves both phases.
-  if (params.history_noise > 0)
+  if (params.history_noise > 0 && noisy_cols > 0)
     for (Index i = 0; i < count; ++i)
-      for (Index j = 0; j < noisy_cols; ++j)
-        ws.X(i, j) += static_cast<Scalar>(params.history_noise * ws.streams[i].normal());
+      add_history_noise(ws.X, i, noisy_cols, params.history_noise, ws.streams[i], ws);
   // 2. [Ĉ | D̂] = [c | d] + X Aᵀ.
   ws.hat.resize(count, no + nh);
   ws.hat.noalias() = ws.X * model.directed().transpose();
