@@ -444,7 +444,9 @@ std::string encode(const MotionClip& clip, const C3dFile& file, const C3dWriteOp
   const std::int64_t word = is_float ? 4 : 2;
   const std::int64_t frame_bytes = (points * 4 + analog_per_frame) * word;
   const std::int64_t data_bytes = frames * frame_bytes;
-  const std::int64_t total = ((data_block - 1) * kBlock + data_bytes + kBlock - 1) / kBlock * kBlock;
+  // The file ends with the last frame, not padded to a whole block: readers that count the
+  // frames of long takes from the file size (ezc3d) would read the padding as frames.
+  const std::int64_t total = (data_block - 1) * kBlock + data_bytes;
   std::string out(static_cast<std::size_t>(total), '\0');
   auto* bytes = reinterpret_cast<std::uint8_t*>(out.data());
 

@@ -168,6 +168,9 @@ TEST(C3d, LongTakesBeyond65535Frames) {
   write_c3d(path, clip);
   const C3dFile back = read_c3d_file(path);
   ASSERT_EQ(back.clip.frames(), frames);
+  // No padding after the last frame: readers that count long takes from the file size agree.
+  const auto data_block = back.parameters.find("POINT", "DATA_START")->number();
+  EXPECT_EQ(read_file(path).size(), (data_block - 1) * 512 + frames * 16);
   EXPECT_NEAR(back.clip.data(frames - 1, 0), (frames - 1) * 1e-3, 1e-5);
   EXPECT_EQ(back.parameters.find("POINT", "LONG_FRAMES")->number(), frames);
   EXPECT_EQ(back.parameters.find("TRIAL", "ACTUAL_END_FIELD")->uint16(0), frames & 0xffff);
