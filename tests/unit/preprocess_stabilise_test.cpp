@@ -119,7 +119,8 @@ TEST(FitPose, ReflectedDataGivesTheBestProperRotation) {
     const Eigen::Matrix2d R = Eigen::Rotation2Dd(theta).toRotationMatrix();
     const MatrixXd Pr = P * R.transpose();
     const MatrixXd pc = Pr.rowwise() - Pr.colwise().mean(), qc = Q.rowwise() - Q.colwise().mean();
-    const double s = (pc.array() * qc.array()).sum() / pc.squaredNorm();
+    // The best scale for this angle; a negative one would be the rotation by θ + π.
+    const double s = std::max(0.0, (pc.array() * qc.array()).sum() / pc.squaredNorm());
     return (qc - s * pc).squaredNorm();
   };
   double best = 0, best_cost = INFINITY;
