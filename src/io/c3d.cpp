@@ -400,9 +400,11 @@ std::string encode(const MotionClip& clip, const C3dFile& file, const C3dWriteOp
     add_missing_analog_parameters(parameters, channels, clip.fps * analog_samples);
     if (!is_float) {
       const float lo = file.analog.minCoeff(), hi = file.analog.maxCoeff();
-      if (lo < -32768.0f || hi > 32767.0f)
+      // Raw analog samples are stored as they are: only whole int16 values survive.
+      if (lo < -32768.0f || hi > 32767.0f || !(file.analog.array() == file.analog.array().round()).all())
         throw InvalidArgument(where + ": analog values (" + std::to_string(lo) + " to " +
-                              std::to_string(hi) + ") do not fit integer storage; write float");
+                              std::to_string(hi) + ") are not all int16 integers, as integer "
+                              "storage needs; write float, or clear the analog data");
     }
   } else {
     parameters.set("ANALOG", C3dParameter::int16s("USED", {0}, true, "Number of analog channels"));

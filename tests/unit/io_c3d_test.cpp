@@ -146,6 +146,17 @@ TEST(C3d, RewriteKeepsUnknownParametersAndAnalogData) {
   EXPECT_EIGEN_NEAR(zero_gaps(again.clip.data), zero_gaps(expected), 1e-4);  // float32 storage
 }
 
+TEST(C3d, IntegerStorageRefusesAnalogValuesItWouldRound) {
+  C3dFile f = sample_file(2, 1, 4);
+  f.parameters.set("ANALOG", C3dParameter::int16s("USED", {1}, true));
+  f.analog.setConstant(2, 1, 3.0f);
+  C3dWriteOptions options;
+  options.storage = C3dStorage::Integer;
+  EXPECT_NO_THROW(encode_c3d(f, options));
+  f.analog(1, 0) = -0.25f;  // a float file's raw sample
+  EXPECT_THROW(encode_c3d(f, options), InvalidArgument);
+}
+
 TEST(C3d, MoreThan255MarkersContinueInLabels2) {
   const auto dir = testing::fresh_temp_dir("c3d-labels2");
   const auto path = (dir / "many.c3d").string();
