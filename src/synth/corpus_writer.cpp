@@ -127,7 +127,8 @@ Corpus write_synth_corpus(const std::string& dir, const SynthParams& params, con
 
   // Everything goes to a temporary folder beside `dir`, renamed into place at the end: an
   // interrupted run leaves no half corpus, and the files need no flush one by one.
-  const fs::path target = fs::absolute(fs::path(dir)).lexically_normal();
+  fs::path target = fs::absolute(fs::path(dir)).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "out/" or "."
   const fs::path parent = target.parent_path();
   const std::string stem = target.filename().string();
   const fs::path temp = parent / ("." + stem + ".tmp-" + std::to_string(::getpid()));

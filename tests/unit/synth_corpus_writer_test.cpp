@@ -101,6 +101,8 @@ TEST(SynthCorpusWriter, ReplacesACorpusButRefusesOtherFolders) {
   write_synth_corpus((base / "c").string(), p);  // a corpus: replaced as a whole
   EXPECT_EQ(load_corpus((base / "c").string()).takes.size(), 1u);
   EXPECT_FALSE(fs::exists(base / "c" / "spk0_sen000_happy.csv"));
+  write_synth_corpus((base / "e").string() + "/", p);  // a trailing separator names the same folder
+  EXPECT_EQ(load_corpus((base / "e").string()).takes.size(), 1u);
   fs::create_directories(base / "mine");
   std::ofstream(base / "mine" / "notes.txt") << "precious";
   try {
