@@ -22,7 +22,7 @@ SequenceSet<double> encode_pairs(const PreparedPairs& prepared, const Pipeline& 
 
 TransferModel TransferModel::train(const PreparedPairs& prepared, const std::string& kind,
                                    const ModelChoice& params, const std::string& from,
-                                   const std::string& to) {
+                                   const std::string& to, const ProgressCallback& progress) {
   if (prepared.pairs.empty()) throw InvalidArgument("TransferModel::train: no training pairs");
   const auto started = std::chrono::steady_clock::now();
   TransferModel out;
@@ -43,6 +43,7 @@ TransferModel TransferModel::train(const PreparedPairs& prepared, const std::str
 
   const SplitContext context{out.input_side_, out.output_side_};
   auto model = make_sequence_model(kind, params, &context);
+  if (auto* iotrbm = dynamic_cast<IotrbmModel*>(model.get()); iotrbm && progress) iotrbm->set_progress(progress);
   model->fit(data);
   if (model->output_order() > 0 || model->input_order() > 1) {
     auto seeder = std::make_shared<LrModel>(params.lr);

@@ -8,5 +8,10 @@ namespace fetrans::cli {
 
 void setup_info(CLI::App& app);
 void setup_synth(CLI::App& app);
+void setup_train(CLI::App& app);
+void setup_transfer(CLI::App& app);
+void setup_evaluate(CLI::App& app);
+void setup_inspect(CLI::App& app);
+void setup_convert(CLI::App& app);
 
 }  // namespace fetrans::cli

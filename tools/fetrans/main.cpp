@@ -12,6 +12,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   fetrans::cli::setup_info(app);
   fetrans::cli::setup_synth(app);
+  fetrans::cli::setup_train(app);
+  fetrans::cli::setup_transfer(app);
+  fetrans::cli::setup_evaluate(app);
+  fetrans::cli::setup_inspect(app);
+  fetrans::cli::setup_convert(app);
 
   try {
     app.parse(argc, argv);

@@ -30,8 +30,10 @@ class TransferModel {
 
   /// Fits the feature stages of both sides on all prepared pairs, then the model of `kind`, and
   /// (for models that start from output frames) the LR seeder. `from`/`to` name the emotions.
+  /// `progress` sees every epoch of an IOTRBM's training (and may cancel it).
   static TransferModel train(const PreparedPairs& prepared, const std::string& kind,
-                             const ModelChoice& params, const std::string& from, const std::string& to);
+                             const ModelChoice& params, const std::string& from, const std::string& to,
+                             const ProgressCallback& progress = {});
 
   /// The emotional version of a neutral take: the model's markers, named as in the take, at
   /// its frame rate, in mm. Throws InvalidArgument naming the take when its markers do not

@@ -1,0 +1,60 @@
+#include "common.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "fetrans/core/errors.hpp"
+#include "fetrans/synth/corpus_writer.hpp"
+
+namespace fetrans::cli {
+
+namespace fs = std::filesystem;
+
+void CorpusOptions::add_to(CLI::App* cmd) {
+  cmd->add_option("--corpus", corpus,
+                  "Corpus folder (corpus.json, or takes named speaker_sentence_emotion.c3d); "
+                  "default: the embedded synthetic corpus, generated once into the cache")
+      ->type_name("DIR");
+  cmd->add_option("--pair", pair, "The emotions to map from and to [default: neutral,happy]")
+      ->type_name("FROM,TO");
+}
+
+Corpus CorpusOptions::load() const {
+  return load_corpus(corpus.empty() ? synth::default_corpus_dir(1, &std::cerr) : corpus);
+}
+
+std::pair<std::string, std::string> CorpusOptions::emotions() const {
+  const auto comma = pair.find(',');
+  if (comma == std::string::npos || comma == 0 || comma + 1 == pair.size() ||
+      pair.find(',', comma + 1) != std::string::npos)
+    throw InvalidArgument("--pair: expected two emotions such as neutral,happy, got '" + pair + "'");
+  return {pair.substr(0, comma), pair.substr(comma + 1)};
+}
+
+void check_output_path(const std::string& path, bool force, const std::string& flag,
+                       const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  for (const auto& input : inputs)
+    if (fs::exists(path, ec) && fs::equivalent(path, input, ec))
+      throw InvalidArgument(flag + ": '" + path + "' is one of the inputs; refusing to overwrite it");
+  if (!force && fs::exists(path, ec))
+    throw InvalidArgument(flag + ": '" + path + "' exists; refusing to overwrite it (use --force)");
+}
+
+ProgressCallback training_progress(std::ostream& out, const std::string& label) {
+  return [&out, label](const TrainingProgress& p) {
+    const int every = std::max(1, p.epochs / 10);
+    if (p.epoch % every == 0 || p.epoch == p.epochs || p.epoch == 1) {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%s: epoch %d/%d  reconstruction %.4f  validation RMS %.4f  %.1f s (ETA %.0f s)\n",
+                    label.c_str(), p.epoch, p.epochs, p.reconstruction_error, p.validation_rms,
+                    p.elapsed_seconds, p.eta_seconds);
+      out << line << std::flush;
+    }
+    return true;
+  };
+}
+
+}  // namespace fetrans::cli

@@ -1,0 +1,98 @@
+// fetrans inspect: what a model file, a take or a corpus holds.
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "fetrans/io/atomic_file.hpp"
+#include "fetrans/io/corpus.hpp"
+#include "fetrans/io/motion_io.hpp"
+#include "fetrans/transfer/transfer_model.hpp"
+
+namespace fetrans::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::ordered_json describe_model(const std::string& path) {
+  const TransferModel model = TransferModel::load(path);
+  const auto full = model.model().to_json();
+  nlohmann::ordered_json j;
+  j["kind"] = "model";
+  j["file"] = path;
+  j["pair"] = {model.from(), model.to()};
+  j["model"] = model.model().kind();
+  j["params"] = full.contains("params") ? full["params"] : nlohmann::ordered_json::object();
+  j["markers"] = model.input_side().marker_names().size();
+  j["dims"] = model.input_side().dims();
+  j["input_features"] = model.input_side().pca().n_components();
+  j["output_features"] = model.output_side().pca().n_components();
+  j["metadata"] = model.metadata();
+  j["bytes"] = fs::file_size(path);
+  return j;
+}
+
+nlohmann::ordered_json describe_take(const std::string& path) {
+  const MotionClip clip = read_motion(path);
+  nlohmann::ordered_json j;
+  j["kind"] = "take";
+  j["file"] = path;
+  j["markers"] = clip.markers();
+  j["dims"] = clip.dims;
+  j["frames"] = clip.frames();
+  j["fps"] = clip.fps;
+  j["seconds"] = static_cast<double>(clip.frames()) / clip.fps;
+  j["gap_cells"] = clip.gap_count();
+  j["marker_names"] = clip.marker_names;
+  return j;
+}
+
+nlohmann::ordered_json describe_corpus(const std::string& dir) {
+  const Corpus corpus = load_corpus(dir);
+  nlohmann::ordered_json j;
+  j["kind"] = "corpus";
+  j["folder"] = dir;
+  j["takes"] = corpus.takes.size();
+  j["fps"] = corpus.fps;
+  j["dims"] = corpus.dims;
+  j["markers"] = corpus.marker_set.names.size();
+  nlohmann::ordered_json emotions = nlohmann::ordered_json::object();
+  for (const auto& take : corpus.takes) emotions[take.emotion] = emotions.value(take.emotion, 0) + 1;
+  j["takes_per_emotion"] = emotions;
+  nlohmann::ordered_json with_neutral = nlohmann::ordered_json::object();
+  for (const auto& [emotion, count] : emotions.items())
+    if (emotion != "neutral") with_neutral[emotion] = pairs(corpus, "neutral", emotion).size();
+  j["pairs_with_neutral"] = with_neutral;
+  j["metadata"] = corpus.metadata;
+  return j;
+}
+
+void print_text(const nlohmann::ordered_json& j) {
+  for (const auto& [key, value] : j.items()) {
+    if (key == "marker_names") continue;
+    std::cout << key << ": " << (value.is_string() ? value.get<std::string>() : value.dump()) << "\n";
+  }
+}
+
+}  // namespace
+
+void setup_inspect(CLI::App& app) {
+  auto* cmd = app.add_subcommand("inspect", "Describe a model file, a take (.c3d, .trc, .csv) or a corpus folder");
+  auto path = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("path", *path, "Model file, take or corpus folder")->required()->type_name("PATH");
+  cmd->add_flag("--json", *json, "Print one JSON object");
+  cmd->callback([path, json] {
+    nlohmann::ordered_json j;
+    if (fs::is_directory(*path)) {
+      j = describe_corpus(*path);
+    } else {
+      const std::string ext = fs::path(*path).extension().string();
+      j = ext == ".json" ? describe_model(*path) : describe_take(*path);
+    }
+    if (*json) std::cout << j.dump() << "\n";
+    else print_text(j);
+  });
+}
+
+}  // namespace fetrans::cli
