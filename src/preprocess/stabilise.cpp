@@ -90,6 +90,13 @@ PoseFit fit_pose_d(const Eigen::Ref<const MatrixXd>& source, const Eigen::Ref<co
   return PoseFit{A, b, s};
 }
 
+// A_t as a fixed-size matrix (no allocation).
+template <int D>
+Eigen::Matrix<double, D, D, Eigen::RowMajor> linear_of(const HeadPose& pose, Index t) {
+  const Eigen::Matrix<double, 1, D * D> row = pose.linear.row(t);
+  return Eigen::Map<const Eigen::Matrix<double, D, D, Eigen::RowMajor>>(row.data());
+}
+
 // Linear interpolation of the poses of frames in (a, b) from frames a and b; rotations by
 // slerp (3D) or by angle (2D), so that interpolated rigid poses stay rigid.
 template <int D>
@@ -102,8 +109,8 @@ void interpolate_pose(HeadPose& pose, Index a, Index b, Index t) {
     return;
   }
   using Mat = Eigen::Matrix<double, D, D, Eigen::RowMajor>;
-  const Mat Ra = Eigen::Map<const Mat>(pose.linear.row(a).eval().data()) / pose.scale(a);
-  const Mat Rb = Eigen::Map<const Mat>(pose.linear.row(b).eval().data()) / pose.scale(b);
+  const Mat Ra = linear_of<D>(pose, a) / pose.scale(a);
+  const Mat Rb = linear_of<D>(pose, b) / pose.scale(b);
   Mat R;
   if constexpr (D == 3) {
     const Eigen::Quaterniond qa{Eigen::Matrix3d(Ra)}, qb{Eigen::Matrix3d(Rb)};
@@ -251,7 +258,7 @@ StabiliseResult apply_d(const MotionClip& take, const MatrixXd& reference,
   for_frame_blocks(n, [&](Index t0, Index len) {
     using RowMat = Eigen::Matrix<double, D, D, Eigen::RowMajor>;
     for (Index t = t0; t < t0 + len; ++t) {
-      const RowMat Ai = Eigen::Map<const RowMat>(pose.linear.row(t).eval().data()).inverse();
+      const RowMat Ai = linear_of<D>(pose, t).inverse();
       inverse.row(t) = Eigen::Map<const Eigen::Matrix<double, 1, D * D>>(Ai.data());
       inverse_shift.row(t) = -(Ai * pose.translation.row(t).transpose()).transpose();
     }
