@@ -77,6 +77,15 @@ TEST(PhonemeWarp, NormalisePhoneStripsStressAndCase) {
   EXPECT_EQ(normalise_phone(" sil "), "SIL");
 }
 
+TEST(PhonemeWarp, SilencesAreDroppedButRealPhonesAreNot) {
+  // SH is a phone ("she"); sp, spn, pau and empty labels are silences.
+  const PhonemeTrack n = track({{"", 0.2}, {"SH", 0.5}, {"IY1", 0.9}, {"spn", 1.0}}, 0, "n");
+  const PhonemeTrack e = track({{"pau", 0.3}, {"sh", 0.6}, {"iy0", 1.1}, {"sp", 1.2}}, 0, "e");
+  const auto knots = phone_boundaries(n, e);
+  const std::vector<std::array<double, 2>> expected{{0.2, 0.3}, {0.5, 0.6}, {0.9, 1.1}};
+  EXPECT_EQ(knots, expected);
+}
+
 TEST(PhonemeWarp, RecoversTheMapThroughPhoneBoundariesWithDifferentPauses) {
   const MotionClip n = take(300, 100, "n.c3d"), e = take(384, 120, "e.c3d");
   const VectorXd map = phoneme_time_map(neutral_labels(), emotional_labels(), n, e);

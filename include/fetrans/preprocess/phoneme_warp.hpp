@@ -22,7 +22,7 @@ struct PhonemeWarpParams {
   FETRANS_PARAMS(PhonemeWarpParams)
   template <class V>
   void visit(V&& v) {
-    v(param("silences", silences, "sil,sp,spn,pau,sh,<sil>")
+    v(param("silences", silences, "sil,sp,spn,pau,<sil>")
           .help("comma-separated labels that are silence (compared case-insensitively; an empty "
                 "label is always silence)"));
     v(param("label_tolerance", label_tolerance, 0.05)
