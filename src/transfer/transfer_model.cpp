@@ -59,6 +59,7 @@ TransferModel TransferModel::train(const PreparedPairs& prepared, const std::str
   out.metadata_["aligned_by_labels"] = by_labels;
   out.metadata_["aligned_by_dtw"] = prepared.pairs.size() - by_labels;
   out.metadata_["reference_take"] = prepared.reference_take;
+  out.metadata_["skipped"] = prepared.skipped;
   out.metadata_["input_variance_kept"] = out.input_side_.pca().retained_variance_fraction();
   out.metadata_["output_variance_kept"] = out.output_side_.pca().retained_variance_fraction();
   out.metadata_["training_seconds"] =

@@ -163,6 +163,26 @@ TEST(TransferPipeline, TrainSaveLoadTransfer) {
   EXPECT_THROW(TransferModel::load((dir / "lr.json").string()).transfer(wrong), InvalidArgument);
 }
 
+TEST(TransferPipeline, APairWithAnUnfillableGapIsSkippedAndReported) {
+  const auto dir = testing::fresh_temp_dir("skip-pair");
+  synth::SynthParams params = synth::synth_preset("tiny");
+  params.sentences = 3;
+  params.extra_sentences = 0;
+  params.gap_rate = 0.0;
+  synth::write_synth_corpus((dir / "corpus").string(), params);
+  Corpus corpus = load_corpus((dir / "corpus").string());
+  // A 60-frame gap in one lip marker of one happy take: longer than max_gap (20).
+  const Take victim = pairs(corpus, "neutral", "happy")[1].to;
+  MotionClip clip = read_motion(corpus.path_of(victim.motion_file));
+  clip.marker(clip.find_marker("LLIP_C")).middleRows(20, 60).setConstant(NAN);
+  write_motion(corpus.path_of(victim.motion_file), clip);
+  const PreparedPairs prepared = prepare_pairs(corpus, "neutral", "happy", PipelineParams(), AlignParams());
+  EXPECT_EQ(prepared.pairs.size(), 2u);
+  ASSERT_EQ(prepared.skipped.size(), 1u);
+  EXPECT_NE(prepared.skipped[0].find(victim.id), std::string::npos) << prepared.skipped[0];
+  EXPECT_NE(prepared.skipped[0].find("LLIP_C"), std::string::npos) << prepared.skipped[0];
+}
+
 TEST(TransferPipeline, ModelFilesThatAreNotOursAreRefused) {
   const auto dir = testing::fresh_temp_dir("model-files");
   write_file_atomically((dir / "broken.json").string(), "{\"format\": \"fetrans-model\",");

@@ -42,6 +42,16 @@ void check_output_path(const std::string& path, bool force, const std::string& f
     throw InvalidArgument(flag + ": '" + path + "' exists; refusing to overwrite it (use --force)");
 }
 
+void report_prepared(std::ostream& out, const PreparedPairs& prepared, const std::string& label) {
+  std::size_t by_labels = 0;
+  for (const auto& line : prepared.alignment) by_labels += line.find(": labels") != std::string::npos;
+  out << label << ": " << prepared.pairs.size() << " pairs (" << by_labels << " aligned by their labels, "
+      << prepared.pairs.size() - by_labels << " by DTW), " << prepared.skipped.size() << " skipped\n";
+  for (std::size_t i = 0; i < prepared.skipped.size() && i < 10; ++i)
+    out << label << ": skipped " << prepared.skipped[i] << "\n";
+  if (prepared.skipped.size() > 10) out << label << ": ... and " << prepared.skipped.size() - 10 << " more\n";
+}
+
 ProgressCallback training_progress(std::ostream& out, const std::string& label) {
   return [&out, label](const TrainingProgress& p) {
     const int every = std::max(1, p.epochs / 10);

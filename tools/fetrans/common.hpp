@@ -9,6 +9,7 @@
 
 #include "fetrans/io/corpus.hpp"
 #include "fetrans/model/cd_trainer.hpp"
+#include "fetrans/transfer/prepare.hpp"
 
 namespace fetrans::cli {
 
@@ -28,6 +29,9 @@ struct CorpusOptions {
 /// the path. Never lets an output replace one of the inputs, force or not.
 void check_output_path(const std::string& path, bool force, const std::string& flag,
                        const std::vector<std::string>& inputs = {});
+
+/// One line on how the pairs were aligned, and one per skipped pair (at most 10, then a count).
+void report_prepared(std::ostream& out, const PreparedPairs& prepared, const std::string& label);
 
 /// A progress callback that prints about ten lines per training run on `out`.
 ProgressCallback training_progress(std::ostream& out, const std::string& label);

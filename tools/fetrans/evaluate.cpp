@@ -46,6 +46,7 @@ void setup_evaluate(CLI::App& app) {
     const Corpus corpus = state->corpus.load();
     std::cerr << "fetrans evaluate: preparing the (" << from << ", " << to << ") pairs of " << corpus.root << "\n";
     const PreparedPairs prepared = prepare_pairs(corpus, from, to, state->options.pipeline, state->options.align);
+    report_prepared(std::cerr, prepared, "fetrans evaluate");
     const auto progress = [](const std::string& message) { std::cerr << "fetrans evaluate: " << message << "\n"; };
     const EvalResult result = evaluate(prepared.pairs, prepared.input_side, prepared.output_side, entries,
                                        state->splits, state->eval, progress);
@@ -58,6 +59,7 @@ void setup_evaluate(CLI::App& app) {
     std::size_t by_labels = 0;
     for (const auto& line : prepared.alignment) by_labels += line.find(": labels") != std::string::npos;
     j["aligned_by_labels"] = by_labels;
+    j["skipped"] = prepared.skipped;
     std::string markdown = "## Table I: RMS marker error (mm), " + from + " -> " + to + ", " +
                            std::to_string(prepared.pairs.size()) + " pairs\n\n" + table_one_markdown(result);
     const std::string two = table_two_markdown(result);

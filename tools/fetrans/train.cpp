@@ -36,6 +36,7 @@ void setup_train(CLI::App& app) {
     const Corpus corpus = state->corpus.load();
     std::cerr << "fetrans train: preparing the (" << from << ", " << to << ") pairs of " << corpus.root << "\n";
     const PreparedPairs prepared = prepare_pairs(corpus, from, to, state->options.pipeline, state->options.align);
+    report_prepared(std::cerr, prepared, "fetrans train");
     std::cerr << "fetrans train: fitting " << state->kind << " on " << prepared.pairs.size() << " pairs\n";
     TransferModel model = TransferModel::train(prepared, state->kind, state->options.models, from, to,
                                                training_progress(std::cerr, "fetrans train"));

@@ -50,6 +50,9 @@ struct PreparedPairs {
   std::vector<std::string> alignment;
   /// Per pair, for each neutral frame the (fractional) emotional frame aligned to it.
   std::vector<VectorXd> time_maps;
+  /// Pairs left out, one line each with the reason (a gap longer than max_gap, labels that do
+  /// not fit the motion, ...): a corpus with a few damaged takes still trains.
+  std::vector<std::string> skipped;
   std::string reference_take;  ///< id of the neutral take the stabilisers use
 };
 
@@ -57,16 +60,14 @@ struct PreparedPairs {
 using PrepareProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 /// Prepares every (from, to) pair of the corpus (io/corpus.hpp's pairs()). The reference is the
-/// first `from` take. Throws InvalidArgument when the corpus has no such pair, and the readers'
-/// and stages' errors (naming the take) for a take that cannot be used.
+/// first `from` take. A pair whose takes cannot be used (the readers' and stages' errors, which
+/// name the take) is skipped and listed in `skipped`; InvalidArgument when the corpus has no
+/// such pair or none could be used (with the first reason), and the reference take's errors.
 PreparedPairs prepare_pairs(const Corpus& corpus, const std::string& from, const std::string& to,
                             const PipelineParams& pipeline_params, const AlignParams& align_params,
                             const PrepareProgress& progress = {});
 
 /// The stabilisation roles of a corpus's marker set: its stabilisation markers.
 MarkerRoles marker_roles(const MarkerSet& marker_set);
-
-/// Reads a take's phone labels: a TextGrid's phone tier or a timed .lab file.
-PhonemeTrack read_phone_labels(const std::string& path);
 
 }  // namespace fetrans
