@@ -5,4 +5,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "fetrans native core (use the fetrans package, not this module directly)";
   fetrans::python::bind_core(m);
   fetrans::python::bind_eval(m);
+  fetrans::python::bind_io(m);
+  fetrans::python::bind_corpus(m);
+  fetrans::python::bind_transfer(m);
 }

@@ -1,0 +1,289 @@
+// TransferModel (prepare the corpus's pairs, fit, transfer, save, load, pickle) and evaluate().
+// Keywords are the parameters of every model kind, the pipeline and the alignment, by the names
+// of their visit() declarations (the CLI's flags with underscores); a name several structs share
+// sets all of them, as the CLI's flag does.
+#include <pybind11/stl.h>
+
+#include <exception>
+#include <memory>
+
+#include "bindings.hpp"
+#include "fetrans/core/errors.hpp"
+#include "fetrans/eval/tables.hpp"
+#include "fetrans/transfer/transfer_model.hpp"
+#include "params.hpp"
+
+namespace fetrans::python {
+
+namespace {
+
+/// The parameters a model, its pipeline and its alignment take.
+struct ModelParams {
+  ModelChoice models;
+  PipelineParams pipeline;
+  AlignParams align;
+
+  void add_entries(std::vector<ParamEntry>& out) {
+    auto add = [&out](auto& params) {
+      for (auto& e : param_entries(params)) out.push_back(std::move(e));
+    };
+    add(models.iotrbm), add(models.training), add(models.generation), add(models.lr), add(models.ar);
+    add(models.mlp), add(pipeline.gaps), add(pipeline.stabilise), add(pipeline.pca);
+    add(pipeline.normalise), add(align);
+  }
+};
+
+/// Sets every entry named by a keyword; InvalidArgument naming `where` for an unknown name.
+void apply_keywords(std::vector<ParamEntry>& entries, const nlohmann::json& keywords, const std::string& where) {
+  for (const auto& [name, value] : keywords.items()) {
+    bool found = false;
+    for (auto& e : entries)
+      if (e.name == name) e.set_json(value), found = true;
+    if (!found)
+      throw InvalidArgument(where + ": unknown parameter '" + name + "' (see " + where + ".describe())");
+  }
+}
+
+nlohmann::json keywords_json(const py::kwargs& kwargs) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, value] : kwargs) {
+    const auto name = py::cast<std::string>(key);
+    j[name] = scalar_to_json(value, name);
+  }
+  return j;
+}
+
+/// Every parameter's value, the first of each name, in declaration order (as the CLI reports).
+nlohmann::ordered_json effective(const std::vector<ParamEntry>& entries) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& e : entries)
+    if (!j.contains(e.name)) j[e.name] = e.get_json();
+  return j;
+}
+
+py::list describe(std::vector<ParamEntry> entries) {
+  py::list out;
+  std::vector<std::string> seen;
+  for (const auto& e : entries) {
+    if (std::find(seen.begin(), seen.end(), e.name) != seen.end()) continue;
+    seen.push_back(e.name);
+    py::dict d;
+    d["name"] = e.name;
+    d["default"] = json_to_python(e.get_json());
+    d["range"] = e.range_text;
+    d["description"] = e.description;
+    out.append(d);
+  }
+  return out;
+}
+
+Corpus corpus_of(const py::object& data) {
+  if (py::isinstance<Corpus>(data)) return data.cast<Corpus>();
+  const std::string dir = path_string(data);
+  py::gil_scoped_release release;
+  return load_corpus(dir);
+}
+
+std::pair<std::string, std::string> pair_of(const py::object& pair) {
+  const auto p = pair.cast<std::vector<std::string>>();
+  if (p.size() != 2) throw InvalidArgument("pair: expected two emotions such as ('neutral', 'happy')");
+  return {p[0], p[1]};
+}
+
+std::size_t labelled(const PreparedPairs& prepared) {
+  std::size_t n = 0;
+  for (const auto& line : prepared.alignment) n += line.find(": labels") != std::string::npos;
+  return n;
+}
+
+class PyTransferModel {
+ public:
+  PyTransferModel(std::string kind, nlohmann::json keywords) : kind_(std::move(kind)), keywords_(std::move(keywords)) {
+    const auto& kinds = model_kinds();
+    if (std::find(kinds.begin(), kinds.end(), kind_) == kinds.end()) {
+      std::string known;
+      for (const auto& k : kinds) known += (known.empty() ? "" : ", ") + k;
+      throw InvalidArgument("TransferModel: unknown model '" + kind_ + "' (known: " + known + ")");
+    }
+    auto entries = this->entries();
+    apply_keywords(entries, keywords_, "TransferModel");
+    params_.models.set_shared();
+  }
+
+  std::vector<ParamEntry> entries() {
+    std::vector<ParamEntry> out;
+    params_.add_entries(out);
+    return out;
+  }
+
+  void fit(const py::object& data, const py::object& pair, const py::object& progress) {
+    const Corpus corpus = corpus_of(data);
+    const auto [from, to] = pair_of(pair);
+    std::exception_ptr callback_error;
+    ProgressCallback report;
+    if (!progress.is_none())
+      report = [&](const TrainingProgress& p) {
+        py::gil_scoped_acquire acquire;
+        try {
+          py::dict d;
+          d["epoch"] = p.epoch, d["epochs"] = p.epochs, d["reconstruction_error"] = p.reconstruction_error;
+          d["validation_rms"] = p.validation_rms, d["elapsed_seconds"] = p.elapsed_seconds;
+          d["eta_seconds"] = p.eta_seconds;
+          const py::object r = progress(d);
+          return r.is_none() || r.cast<bool>();
+        } catch (...) {  // cancels training; re-raised below
+          callback_error = std::current_exception();
+          return false;
+        }
+      };
+    std::shared_ptr<TransferModel> model;
+    {
+      py::gil_scoped_release release;
+      const PreparedPairs prepared = prepare_pairs(corpus, from, to, params_.pipeline, params_.align);
+      model = std::make_shared<TransferModel>(TransferModel::train(prepared, kind_, params_.models, from, to, report));
+      model->metadata()["corpus"] = corpus.root;
+      model->metadata()["parameters"] = nlohmann::json::parse(effective(entries()).dump());
+    }
+    if (callback_error) std::rethrow_exception(callback_error);
+    fitted_ = std::move(model);
+  }
+
+  const TransferModel& fitted(const char* what) const {
+    if (!fitted_) throw Error(std::string("TransferModel.") + what + ": the model is not fitted (call fit() or fetrans.load())");
+    return *fitted_;
+  }
+
+  static PyTransferModel from_model(TransferModel model) {
+    PyTransferModel m(model.model().kind(), nlohmann::json::object());
+    m.fitted_ = std::make_shared<TransferModel>(std::move(model));
+    return m;
+  }
+
+  std::string kind_;
+  nlohmann::json keywords_;  // as given, for pickling
+  ModelParams params_;
+  std::shared_ptr<const TransferModel> fitted_;  // shared by copies: it is never changed
+};
+
+}  // namespace
+
+void bind_transfer(py::module_& m) {
+  py::class_<PyTransferModel>(m, "TransferModel",
+                              "A neutral → emotional transfer: both sides' pipelines and a sequence model "
+                              "(iotrbm, lr, ar, mlp, copy_input, zero_velocity).")
+      .def(py::init([](const std::string& model, const py::kwargs& kwargs) {
+             return PyTransferModel(model, keywords_json(kwargs));
+           }),
+           py::arg("model") = "iotrbm",
+           "model: the kind; keywords: any parameter of describe() (the CLI's flags with underscores).")
+      .def_static("describe", [] { return describe(PyTransferModel("iotrbm", nlohmann::json::object()).entries()); },
+                  "One dict per parameter: name, default, range, description.")
+      .def_property_readonly("kind", [](const PyTransferModel& s) { return s.kind_; }, "the model kind")
+      .def_property_readonly("params", [](PyTransferModel& s) { return json_to_data(effective(s.entries())); },
+                             "every parameter's value, as a dict")
+      .def_property_readonly("fitted", [](const PyTransferModel& s) { return bool(s.fitted_); })
+      .def_property_readonly("pair", [](const PyTransferModel& s) {
+        const auto& f = s.fitted("pair");
+        return py::make_tuple(f.from(), f.to());
+      }, "(from, to) emotions of the fitted model")
+      .def_property_readonly("metadata", [](const PyTransferModel& s) {
+        return json_to_data(nlohmann::ordered_json(s.fitted("metadata").metadata()));
+      }, "training facts (pairs, frames, alignment, seconds, corpus, parameters) as a dict")
+      .def("fit", [](PyTransferModel& s, const py::object& data, const py::object& pair, const py::object& progress) {
+             s.fit(data, pair, progress);
+             return &s;
+           },
+           py::arg("corpus"), py::arg("pair") = py::make_tuple("neutral", "happy"), py::arg("progress") = py::none(),
+           py::return_value_policy::reference,
+           "Prepares the corpus's (from, to) pairs (a Corpus or a folder) and fits; returns self. "
+           "progress(dict) sees every IOTRBM epoch; returning False or raising stops training "
+           "(an exception is re-raised).")
+      .def(
+          "transfer",
+          [](const PyTransferModel& s, const MotionClip& motion, bool keep_head_motion, std::uint64_t seed) {
+            const TransferModel& model = s.fitted("transfer");
+            TransferOptions options;
+            options.keep_head_motion = keep_head_motion;
+            options.seed = seed;
+            py::gil_scoped_release release;
+            return model.transfer(motion, options);
+          },
+          py::arg("motion"), py::kw_only(), py::arg("keep_head_motion") = false, py::arg("seed") = 1,
+          "The emotional version of a neutral Motion (#frames × #markers × dims, same markers as the "
+          "training takes): a Motion of the model's markers, in mm, at the take's fps.")
+      .def(
+          "save",
+          [](const PyTransferModel& s, const py::object& path) {
+            const std::string p = path_string(path);
+            const TransferModel& model = s.fitted("save");
+            py::gil_scoped_release release;
+            model.save(p);
+          },
+          py::arg("path"), "Writes the model file (JSON) atomically; the CLI reads it.")
+      .def("to_json", [](const PyTransferModel& s) { return s.fitted("to_json").to_json().dump(); },
+           "the model file's text")
+      .def("__repr__", [](const PyTransferModel& s) {
+        return "TransferModel('" + s.kind_ + "'" +
+               (s.fitted_ ? ", " + s.fitted_->from() + " -> " + s.fitted_->to() : std::string(", not fitted")) + ")";
+      })
+      .def(py::pickle(
+          [](const PyTransferModel& s) {
+            return py::make_tuple(s.kind_, s.keywords_.dump(), s.fitted_ ? s.fitted_->to_json().dump() : "");
+          },
+          [](const py::tuple& t) {
+            PyTransferModel s(t[0].cast<std::string>(), nlohmann::json::parse(t[1].cast<std::string>()));
+            const auto text = t[2].cast<std::string>();
+            if (!text.empty())
+              s.fitted_ = std::make_shared<TransferModel>(TransferModel::from_json(nlohmann::json::parse(text), "pickle"));
+            return s;
+          }));
+
+  m.def(
+      "load",
+      [](const py::object& path) {
+        const std::string p = path_string(path);
+        py::gil_scoped_release release;
+        return PyTransferModel::from_model(TransferModel::load(p));
+      },
+      py::arg("path"), "Reads a model file written by TransferModel.save or `fetrans train`.");
+
+  m.def(
+      "evaluate",
+      [](const py::object& data, const std::string& models, const py::object& pair, const py::kwargs& kwargs) {
+        ModelParams params;
+        SplitParams splits;
+        EvalParams eval;
+        std::vector<ParamEntry> entries;
+        params.add_entries(entries);
+        for (auto& e : param_entries(splits)) entries.push_back(std::move(e));
+        for (auto& e : param_entries(eval)) entries.push_back(std::move(e));
+        apply_keywords(entries, keywords_json(kwargs), "evaluate");
+        params.models.set_shared();
+        const auto [from, to] = pair_of(pair);
+        const auto model_list = model_entries(models, params.models);
+        const Corpus corpus = corpus_of(data);
+        nlohmann::ordered_json j;
+        {
+          py::gil_scoped_release release;
+          const PreparedPairs prepared = prepare_pairs(corpus, from, to, params.pipeline, params.align);
+          const EvalResult result =
+              evaluate(prepared.pairs, prepared.input_side, prepared.output_side, model_list, splits, eval);
+          j = results_to_json(result);
+          j["corpus"] = corpus.root;
+          j["pair"] = {from, to};
+          j["pairs"] = prepared.pairs.size();
+          j["parameters"] = effective(entries);
+          j["aligned_by_labels"] = labelled(prepared);
+          j["skipped"] = prepared.skipped;
+        }
+        return json_to_data(j);
+      },
+      py::arg("corpus"), py::arg("models") = "lr,ar,copy_input,zero_velocity",
+      py::arg("pair") = py::make_tuple("neutral", "happy"),
+      "The paper's protocol (RMS marker error over random splits, Table I, and under test-time "
+      "noise, Table II) on a Corpus or folder, as the dict `fetrans evaluate --json` prints. "
+      "Keywords: TransferModel.describe(), SplitParams and the protocol's (given_frames, runs, "
+      "noise_levels, noise_targets).");
+}
+
+}  // namespace fetrans::python
