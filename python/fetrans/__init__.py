@@ -38,6 +38,7 @@ from ._core import (
     synth,
     write_motion,
 )
+from ._results import result_rows
 
 __all__ = [
     "Corpus",
@@ -60,6 +61,7 @@ __all__ = [
     "random_splits",
     "read_labels",
     "read_motion",
+    "result_rows",
     "rms_marker_error",
     "synth",
     "write_motion",
