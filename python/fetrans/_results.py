@@ -1,5 +1,7 @@
 """Flat forms of evaluate()'s results."""
 
+from __future__ import annotations
+
 from typing import Any
 
 
