@@ -89,6 +89,28 @@ class Iotrbm:
             O[t] = ch + self.W @ p
         return O
 
+    def generate_batch(self, S, O_init, out_order, in_order, rng, gibbs=30):
+        """generate() for B sequences at once, one matrix product per Gibbs step.
+        S: B × T × Ns, O_init: B × out_order × No."""
+        B, T, _ = S.shape
+        n_out = self.W.shape[0]
+        O = np.zeros((B, T, n_out), S.dtype)
+        O[:, :out_order] = O_init
+        start = max(out_order, in_order - 1)
+        for t in range(start, T):
+            xo = O[:, t - out_order:t][:, ::-1].reshape(B, -1)
+            xs = S[:, t - in_order + 1:t + 1][:, ::-1].reshape(B, -1)
+            ch = self.c + xo @ self.C.T + xs @ self.P.T
+            dh = self.d + xo @ self.D.T + xs @ self.Q.T
+            v = O[:, t - 1] + 0.01 * rng.standard_normal((B, n_out))
+            for _ in range(gibbs):
+                p = sigmoid(dh + v @ self.W)
+                h = (rng.random(p.shape) < p).astype(S.dtype)
+                v = ch + h @ self.W.T
+            p = sigmoid(dh + v @ self.W)
+            O[:, t] = ch + p @ self.W.T
+        return O
+
 
 def median_seconds(fn, repeats):
     times = []
@@ -108,6 +130,9 @@ def main():
     ap.add_argument("--batch", type=int, default=100)
     ap.add_argument("--batches", type=int, default=200, help="minibatches per timed run")
     ap.add_argument("--gen-frames", type=int, default=2000)
+    ap.add_argument("--gen-batch", type=int, default=100, help="sequences generated together")
+    ap.add_argument("--gen-batch-frames", type=int, default=300)
+    ap.add_argument("--no-generate", action="store_true")
     ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
 
@@ -127,10 +152,18 @@ def main():
             sec = median_seconds(train, args.repeats)
             figures.append({"name": f"cd{k}_train_h{nh}", "unit": "frames/s",
                             "value": args.batch * args.batches / sec})
+        if args.no_generate:
+            continue
         S = rng.standard_normal((args.gen_frames, nd)).astype(dtype)
         sec = median_seconds(lambda: model.generate(S, S[:M], M, N, rng), max(1, args.repeats // 2))
         figures.append({"name": f"generate_h{nh}", "unit": "frames/s",
                         "value": (args.gen_frames - M) / sec})
+        B, T = args.gen_batch, args.gen_batch_frames
+        SB = rng.standard_normal((B, T, nd)).astype(dtype)
+        sec = median_seconds(lambda: model.generate_batch(SB, SB[:, :M], M, N, rng),
+                             max(1, args.repeats // 2))
+        figures.append({"name": f"generate_batched{B}_h{nh}", "unit": "frames/s",
+                        "value": B * (T - M) / sec})
     print(json.dumps({"peer": "numpy", "numpy": np.__version__, "dtype": args.dtype,
                       "figures": figures}))
 
