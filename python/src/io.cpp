@@ -127,8 +127,9 @@ void bind_io(py::module_& m) {
       "write_motion",
       [](const py::object& path, const MotionClip& motion) {
         const std::string p = path_string(path);
+        const MotionClip clip = motion;  // another thread may change the Motion meanwhile
         py::gil_scoped_release release;
-        write_motion(p, motion);
+        write_motion(p, clip);
       },
       py::arg("path"), py::arg("motion"),
       "Writes a Motion atomically as .c3d, .trc or .csv (by extension); C3D and TRC need 3D.");

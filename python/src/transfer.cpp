@@ -148,9 +148,10 @@ class PyTransferModel {
     fitted_ = std::move(model);
   }
 
-  const TransferModel& fitted(const char* what) const {
+  /// The fitted model, shared so that it outlives a concurrent fit() in another thread.
+  std::shared_ptr<const TransferModel> fitted(const char* what) const {
     if (!fitted_) throw Error(std::string("TransferModel.") + what + ": the model is not fitted (call fit() or fetrans.load())");
-    return *fitted_;
+    return fitted_;
   }
 
   static PyTransferModel from_model(TransferModel model) {
@@ -183,11 +184,11 @@ void bind_transfer(py::module_& m) {
                              "every parameter's value, as a dict")
       .def_property_readonly("fitted", [](const PyTransferModel& s) { return bool(s.fitted_); })
       .def_property_readonly("pair", [](const PyTransferModel& s) {
-        const auto& f = s.fitted("pair");
-        return py::make_tuple(f.from(), f.to());
+        const auto f = s.fitted("pair");
+        return py::make_tuple(f->from(), f->to());
       }, "(from, to) emotions of the fitted model")
       .def_property_readonly("metadata", [](const PyTransferModel& s) {
-        return json_to_data(nlohmann::ordered_json(s.fitted("metadata").metadata()));
+        return json_to_data(nlohmann::ordered_json(s.fitted("metadata")->metadata()));
       }, "training facts (pairs, frames, alignment, seconds, corpus, parameters) as a dict")
       .def("fit", [](PyTransferModel& s, const py::object& data, const py::object& pair, const py::object& progress) {
              s.fit(data, pair, progress);
@@ -201,12 +202,13 @@ void bind_transfer(py::module_& m) {
       .def(
           "transfer",
           [](const PyTransferModel& s, const MotionClip& motion, bool keep_head_motion, std::uint64_t seed) {
-            const TransferModel& model = s.fitted("transfer");
+            const auto model = s.fitted("transfer");
             TransferOptions options;
             options.keep_head_motion = keep_head_motion;
             options.seed = seed;
+            const MotionClip take = motion;  // another thread may change the Motion meanwhile
             py::gil_scoped_release release;
-            return model.transfer(motion, options);
+            return model->transfer(take, options);
           },
           py::arg("motion"), py::kw_only(), py::arg("keep_head_motion") = false, py::arg("seed") = 1,
           "The emotional version of a neutral Motion (#frames × #markers × dims, same markers as the "
@@ -215,12 +217,12 @@ void bind_transfer(py::module_& m) {
           "save",
           [](const PyTransferModel& s, const py::object& path) {
             const std::string p = path_string(path);
-            const TransferModel& model = s.fitted("save");
+            const auto model = s.fitted("save");
             py::gil_scoped_release release;
-            model.save(p);
+            model->save(p);
           },
           py::arg("path"), "Writes the model file (JSON) atomically; the CLI reads it.")
-      .def("to_json", [](const PyTransferModel& s) { return s.fitted("to_json").to_json().dump(); },
+      .def("to_json", [](const PyTransferModel& s) { return s.fitted("to_json")->to_json().dump(); },
            "the model file's text")
       .def("__repr__", [](const PyTransferModel& s) {
         return "TransferModel('" + s.kind_ + "'" +
