@@ -21,6 +21,14 @@ void bind_core(py::module_& m) {
   py::register_exception<ParseError>(m, "ParseError", PyExc_ValueError);
   py::register_exception<IoError>(m, "IoError", PyExc_OSError);
   py::register_exception<NumericalError>(m, "NumericalError", PyExc_RuntimeError);
+  for (const auto& [name, doc] : {
+           std::pair{"Error", "A fetrans error (the base of the others that are RuntimeErrors)."},
+           {"InvalidArgument", "A bad parameter or argument; the message names it and what was expected."},
+           {"ShapeError", "An array or motion of the wrong shape."},
+           {"ParseError", "A malformed file; the message names the file and the line or byte offset."},
+           {"IoError", "A file that cannot be read or written; the message names it."},
+           {"NumericalError", "Training diverged; the message names the epoch and the quantity."}})
+    m.attr(name).attr("__doc__") = doc;
 
   // For the tests of the mapping: throws the named library error with the given message.
   m.def("_raise", [](const std::string& kind, const std::string& message) {

@@ -11,15 +11,15 @@ namespace fetrans::python {
 
 void bind_corpus(py::module_& m) {
   py::class_<Take>(m, "Take", "One take of a corpus (file names relative to the corpus folder).")
-      .def_readonly("id", &Take::id)
-      .def_readonly("speaker", &Take::speaker)
-      .def_readonly("sentence_id", &Take::sentence_id)
-      .def_readonly("sentence_text", &Take::sentence_text)
-      .def_readonly("emotion", &Take::emotion)
-      .def_readonly("intensity", &Take::intensity)
-      .def_readonly("motion_file", &Take::motion_file)
-      .def_readonly("label_file", &Take::label_file)
-      .def_readonly("ground_truth_file", &Take::ground_truth_file)
+      .def_readonly("id", &Take::id, "unique within the corpus")
+      .def_readonly("speaker", &Take::speaker, "who speaks")
+      .def_readonly("sentence_id", &Take::sentence_id, "which sentence")
+      .def_readonly("sentence_text", &Take::sentence_text, "what is said")
+      .def_readonly("emotion", &Take::emotion, "neutral, happy, ...")
+      .def_readonly("intensity", &Take::intensity, "of the emotion, 0 for neutral")
+      .def_readonly("motion_file", &Take::motion_file, ".c3d, .trc or .csv, relative to the corpus root")
+      .def_readonly("label_file", &Take::label_file, ".TextGrid or .lab; empty when none")
+      .def_readonly("ground_truth_file", &Take::ground_truth_file, "the generator's truth (JSON); empty for real corpora")
       .def("__repr__", [](const Take& t) { return "Take('" + t.id + "', " + t.emotion + ")"; });
 
   py::class_<Corpus>(m, "Corpus", "A corpus folder: its takes, marker set and metadata (docs/CORPUS.md).")
@@ -33,9 +33,9 @@ void bind_corpus(py::module_& m) {
           py::arg("dir"),
           "Reads dir/corpus.json, or discovers takes named speaker_sentence_emotion.{c3d,trc,csv}.")
       .def_readonly("root", &Corpus::root, "the folder file names are relative to")
-      .def_readonly("fps", &Corpus::fps)
-      .def_readonly("dims", &Corpus::dims)
-      .def_readonly("units", &Corpus::units)
+      .def_readonly("fps", &Corpus::fps, "frames per second of the takes")
+      .def_readonly("dims", &Corpus::dims, "2 or 3")
+      .def_readonly("units", &Corpus::units, "units of the motion files (mm)")
       .def_readonly("takes", &Corpus::takes, "the takes (a list of Take)")
       .def_property_readonly("marker_names", [](const Corpus& c) { return c.marker_set.names; },
                              "the markers in file order")

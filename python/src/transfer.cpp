@@ -182,7 +182,8 @@ void bind_transfer(py::module_& m) {
       .def_property_readonly("kind", [](const PyTransferModel& s) { return s.kind_; }, "the model kind")
       .def_property_readonly("params", [](PyTransferModel& s) { return json_to_data(effective(s.entries())); },
                              "every parameter's value, as a dict")
-      .def_property_readonly("fitted", [](const PyTransferModel& s) { return bool(s.fitted_); })
+      .def_property_readonly("fitted", [](const PyTransferModel& s) { return bool(s.fitted_); },
+                             "True after fit() or fetrans.load()")
       .def_property_readonly("pair", [](const PyTransferModel& s) {
         const auto f = s.fitted("pair");
         return py::make_tuple(f->from(), f->to());
