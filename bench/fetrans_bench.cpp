@@ -4,7 +4,7 @@
 /// `--repeats` timed runs after one untimed warm-up run, on one thread unless its name says
 /// otherwise. bench/run_bench.py runs this and the Python peers and computes ratios and targets.
 ///
-///     fetrans_bench [--repeats 5] [--workdir DIR] [--only cd,gen,dtw,c3d,stab,gemm]
+///     fetrans_bench [--repeats 5] [--workdir DIR] [--only gemm,cd,omp,gen,dtw,c3d]
 
 #include <algorithm>
 #include <chrono>
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
     else if (a == "--only") only = argv[i + 1];
     else {
       std::cerr << "fetrans_bench: unknown option " << a
-                << " (expected --repeats N, --workdir DIR, --only cd,gen,dtw,c3d,gemm)\n";
+                << " (expected --repeats N, --workdir DIR, --only gemm,cd,omp,gen,dtw,c3d)\n";
       return 2;
     }
   }
@@ -283,8 +283,8 @@ int main(int argc, char** argv) {
       emit(bench_cd<float>("float", 3, 1, 1, 3));
       emit(bench_cd<double>("double", 100, 1, 1, 1));
       emit(bench_cd<float>("float", 100, 1, 1, 1));
-      emit(bench_cd<double>("double", 100, 1, 2, 1));
     }
+    if (wanted(only, "omp")) emit(bench_cd<double>("double", 100, 1, 2, 1));
     if (wanted(only, "gen"))
       for (Json& f : bench_generation(100)) emit(std::move(f));
     if (wanted(only, "dtw"))
