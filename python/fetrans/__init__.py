@@ -15,6 +15,7 @@ Example::
 
 from ._core import (
     Corpus,
+    DtwParams,
     Error,
     InvalidArgument,
     IoError,
@@ -28,6 +29,7 @@ from ._core import (
     TransferModel,
     __version__,
     available_threads,
+    dtw,
     evaluate,
     has_openmp,
     load,
@@ -42,6 +44,7 @@ from ._results import result_rows
 
 __all__ = [
     "Corpus",
+    "DtwParams",
     "Error",
     "InvalidArgument",
     "IoError",
@@ -55,6 +58,7 @@ __all__ = [
     "TransferModel",
     "__version__",
     "available_threads",
+    "dtw",
     "evaluate",
     "has_openmp",
     "load",

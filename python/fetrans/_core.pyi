@@ -36,6 +36,19 @@ def rms_marker_error(
     predicted: npt.ArrayLike, truth: npt.ArrayLike, dims: int, first_frame: int = 0
 ) -> float: ...
 
+class DtwParams:
+    band: float
+    open_end: bool
+    derivative: bool
+    def __init__(self, **kwargs: Any) -> None: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    @staticmethod
+    def describe() -> list[dict[str, Any]]: ...
+
+def dtw(x: npt.ArrayLike, y: npt.ArrayLike, **kwargs: Any) -> dict[str, Any]:
+    """DTW of x (n × #dims) against y (m × #dims): cost, normalised_cost, path (#steps × 2),
+    time_map (n)."""
+
 # --- motion and label files -------------------------------------------------------------------
 
 class Motion:

@@ -1,9 +1,11 @@
-// Evaluation pieces: random splits by sequence and the RMS marker error.
+// Evaluation pieces: random splits by sequence and the RMS marker error; DTW.
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 
 #include "bindings.hpp"
 #include "fetrans/eval/metrics.hpp"
 #include "fetrans/eval/splits.hpp"
+#include "fetrans/preprocess/dtw.hpp"
 #include "params.hpp"
 
 namespace fetrans::python {
@@ -32,6 +34,36 @@ void bind_eval(py::module_& m) {
       },
       py::arg("predicted"), py::arg("truth"), py::arg("dims"), py::arg("first_frame") = 0,
       "Pooled RMS marker error (mm) of frames × (markers·dims) arrays; NaN truth = gap.");
+
+  bind_params<DtwParams>(m, "DtwParams", "Dynamic time warping (see dtw()).");
+
+  m.def(
+      "dtw",
+      [](const Eigen::Ref<const MatrixXd>& x, const Eigen::Ref<const MatrixXd>& y, const py::kwargs& kwargs) {
+        DtwParams params;
+        set_params(params, kwargs);
+        DtwResult result;
+        VectorXd time_map;
+        {
+          py::gil_scoped_release release;
+          result = dtw(x, y, params);
+          time_map = dtw_time_map(result, x.rows());
+        }
+        py::array_t<Index> path({static_cast<Index>(result.path.size()), Index{2}});
+        auto cells = path.mutable_unchecked<2>();
+        for (std::size_t k = 0; k < result.path.size(); ++k)
+          cells(k, 0) = result.path[k][0], cells(k, 1) = result.path[k][1];
+        py::dict out;
+        out["cost"] = result.cost;
+        out["normalised_cost"] = result.normalised_cost;
+        out["path"] = path;
+        out["time_map"] = time_map;
+        return out;
+      },
+      py::arg("x"), py::arg("y"),
+      "DTW of x (n × #dims, one row per frame) against y (m × #dims); keywords as DtwParams. "
+      "Returns {cost, normalised_cost, path: #steps × 2 (i, j) from (0, 0), time_map: n "
+      "(the mean y frame matched to each x frame)}.");
 }
 
 }  // namespace fetrans::python
