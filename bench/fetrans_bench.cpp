@@ -283,6 +283,8 @@ int main(int argc, char** argv) {
       emit(bench_cd<float>("float", 3, 1, 1, 3));
       emit(bench_cd<double>("double", 100, 1, 1, 1));
       emit(bench_cd<float>("float", 100, 1, 1, 1));
+      emit(bench_cd<double>("double", 200, 1, 1, 1));
+      for (Index hidden : {3, 100, 200}) emit(bench_cd<double>("double", hidden, 10, 1, 1));
     }
     if (wanted(only, "omp")) emit(bench_cd<double>("double", 100, 1, 2, 1));
     if (wanted(only, "gen"))

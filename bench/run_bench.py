@@ -34,6 +34,7 @@ ONE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_N
 TARGETS = {
     "cd1_train_h3_double": ("ratio_min", 10.0, ">= 10x NumPy"),
     "cd1_train_h3_float": ("ratio_min", 10.0, ">= 10x NumPy"),
+    "cd10_train_h3_double": ("ratio_min", 10.0, ">= 10x NumPy"),
     "cd1_train_h100_double_gflops": ("gemm_fraction", 0.5, ">= 50% of GEMM peak"),
     "cd1_train_h100_float_gflops": ("gemm_fraction", 0.5, ">= 50% of GEMM peak"),
     "cd1_train_h100_double_t2": ("speedup_min", 1.7, ">= 1.7x over 1 thread"),
@@ -156,13 +157,13 @@ def build_rows(ours, numpy64, numpy32, dtw_peers, c3d_peers):
         name = f["name"]
         if name.startswith("gemm_peak"):
             add(f, note="Eigen 512x512 GEMM, one thread")
-        elif name.startswith("cd1_train") and "_t2" in name:
+        elif name.startswith("cd") and "_t2" in name:
             one = by_name.get(name.split("_t2")[0])
             add(f, peer_name="fetrans, 1 thread", peer_value=one and one["value"],
                 note="OpenMP 1 -> 2 threads" +
                 (", OMP_WAIT_POLICY=passive" if name.endswith("_passive") else ""))
             rows[-1]["peer"] = "fetrans, 1 thread"
-        elif name.startswith("cd1_train"):
+        elif name.startswith("cd"):
             base, scalar = name.rsplit("_", 1)
             table = np64 if scalar == "double" else np32
             pv = table.get(base)
@@ -238,7 +239,7 @@ def summary_markdown(info, rows, missing):
               "rows, no history noise); fetrans trains whole epochs through CdTrainer::train "
               "(shuffling, gathering, Philox random numbers, history noise included).",
               "- dtaidistance (cost only) computes no path; fetrans and the (path) peers do.",
-              "- Not measured yet: CD-10 and 200 hidden units, more than 2 threads, the scaling "
+              "- Not measured yet: PyTorch, more than 2 threads, the scaling "
               "of training from 10k to 1M frames and its peak memory, the end-to-end evaluation."]
     for what, why in missing:
         lines.append(f"- {what} did not run: {why}")
@@ -270,14 +271,15 @@ def main():
                 f["name"] += "_passive"
                 ours["figures"].append(f)
         py = sys.executable
-        common = ["--hidden", "3", "100", "--cd", "1", "--batches", "100",
-                  "--repeats", str(args.repeats)]
-        numpy64, err = run_json([py, str(PEERS / "numpy_iotrbm.py"), *common], ONE_THREAD,
-                                "NumPy peer (float64)")
+        common = ["--batches", "100", "--repeats", str(args.repeats)]
+        numpy64, err = run_json([py, str(PEERS / "numpy_iotrbm.py"), *common, "--hidden", "3",
+                                 "100", "200", "--cd", "1", "10", "--gen-hidden", "100"],
+                                ONE_THREAD, "NumPy peer (float64)")
         if err:
             missing.append(("NumPy peer (float64)", err))
-        numpy32, err = run_json([py, str(PEERS / "numpy_iotrbm.py"), *common, "--dtype",
-                                 "float32", "--no-generate"], ONE_THREAD, "NumPy peer (float32)")
+        numpy32, err = run_json([py, str(PEERS / "numpy_iotrbm.py"), *common, "--hidden", "3",
+                                 "100", "--cd", "1", "--dtype", "float32", "--gen-hidden"],
+                                ONE_THREAD, "NumPy peer (float32)")
         if err:
             missing.append(("NumPy peer (float32)", err))
         dtw_peers, err = run_json([py, str(PEERS / "dtw_peers.py"), "--repeats",

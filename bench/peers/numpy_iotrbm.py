@@ -132,7 +132,8 @@ def main():
     ap.add_argument("--gen-frames", type=int, default=2000)
     ap.add_argument("--gen-batch", type=int, default=100, help="sequences generated together")
     ap.add_argument("--gen-batch-frames", type=int, default=300)
-    ap.add_argument("--no-generate", action="store_true")
+    ap.add_argument("--gen-hidden", type=int, nargs="*", default=None,
+                    help="hidden sizes whose generation is timed (default: all; none: skip)")
     ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
 
@@ -152,7 +153,7 @@ def main():
             sec = median_seconds(train, args.repeats)
             figures.append({"name": f"cd{k}_train_h{nh}", "unit": "frames/s",
                             "value": args.batch * args.batches / sec})
-        if args.no_generate:
+        if args.gen_hidden is not None and nh not in args.gen_hidden:
             continue
         S = rng.standard_normal((args.gen_frames, nd)).astype(dtype)
         sec = median_seconds(lambda: model.generate(S, S[:M], M, N, rng), max(1, args.repeats // 2))
