@@ -204,6 +204,25 @@ def fmt(x, unit=""):
     return f"{x:.3g}" if abs(x) < 100 else f"{x:,.0f}"
 
 
+def feasibility_notes(ours, rows):
+    """For the training targets relative to NumPy: the GFLOP/s they need (FLOPs per frame of
+    cd_trainer.hpp times the frame rate), against the one-thread GEMM peak measured here."""
+    peak = {f["name"]: f["value"] for f in ours if f["name"].startswith("gemm_peak")}
+    flops = {f["name"]: f["flops_per_frame"] for f in ours if "flops_per_frame" in f}
+    notes = []
+    for r in rows:
+        if TARGETS.get(r["name"], ("",))[0] != "ratio_min" or not r["peer_value"]:
+            continue
+        need = TARGETS[r["name"]][1] * r["peer_value"] * flops[r["name"]] * 1e-9
+        p = peak.get("gemm_peak_" + ("float" if r["name"].endswith("float") else "double"))
+        if p and need > p:
+            notes.append(f"{r['name']}: {TARGETS[r['name']][1]:g}x NumPy would take "
+                         f"{need:.0f} GFLOP/s ({flops[r['name']]:,.0f} FLOPs/frame), above the "
+                         f"one-thread GEMM peak of {p:.0f} GFLOP/s measured here: out of reach "
+                         "at these shapes, however the step is written.")
+    return notes
+
+
 def summary_markdown(info, rows, missing):
     m = info["machine"]
     lines = [
@@ -232,13 +251,19 @@ def summary_markdown(info, rows, missing):
                      f"{r['target'] or '–'} | {met} |")
     missed = [r["name"] for r in rows if r["met"] is False]
     lines += ["", f"Targets missed: {', '.join(sorted(set(missed))) if missed else 'none'}.", ""]
-    lines += ["Notes:",
+    lines += ["Notes:"]
+    lines += [f"- {n}" for n in feasibility_notes(info["raw"]["fetrans"]["figures"], rows)]
+    lines += [
               "- PyTorch is not measured: PyPI's torch wheel brings the CUDA libraries "
               "(gigabytes) and the CPU-only wheel is not on PyPI.",
               "- The NumPy training peer repeats one fixed minibatch (no gathering of history "
               "rows, no history noise); fetrans trains whole epochs through CdTrainer::train "
               "(shuffling, gathering, Philox random numbers, history noise included).",
               "- dtaidistance (cost only) computes no path; fetrans and the (path) peers do.",
+              "- _t2 rows: the trainer opens an OpenMP team per minibatch of 100 frames. With "
+              "libgomp's default (spinning) wait policy, on a machine whose cores are taken by "
+              "other jobs, 2 threads are far slower than 1; the _passive row repeats it with "
+              "OMP_WAIT_POLICY=passive. Neither says what 2 idle cores would do.",
               "- Not measured yet: PyTorch, more than 2 threads, the scaling "
               "of training from 10k to 1M frames and its peak memory, the end-to-end evaluation."]
     for what, why in missing:
