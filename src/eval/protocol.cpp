@@ -186,7 +186,7 @@ EvalResult evaluate(const std::vector<AlignedPair>& pairs, const Pipeline& input
         throw InvalidArgument("evaluate: " + models[m].name + " needs " +
                               std::to_string(first_valid_time(model->input_order(), model->output_order())) +
                               " given frames but given_frames is " + std::to_string(k));
-      const int runs = model->stochastic() ? params.runs : 1;
+      const int runs = model->stochastic() ? params.repeats : 1;
       say(where + ": testing " + models[m].name + " on " + std::to_string(split.test.size()) +
           " pairs, " + std::to_string(result.conditions.size()) + " conditions");
       for (std::size_t c = 0; c < result.conditions.size(); ++c) {

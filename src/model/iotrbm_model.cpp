@@ -5,6 +5,15 @@
 
 namespace fetrans {
 
+const char* stop_reason_name(StopReason stop) {
+  switch (stop) {
+    case StopReason::Completed: return "completed";
+    case StopReason::EarlyStopped: return "early_stopped";
+    case StopReason::Cancelled: return "cancelled";
+  }
+  return "completed";
+}
+
 IotrbmModel::IotrbmModel(IotrbmParams model_params, CdParams training, GeneratorParams generation)
     : model_params_(model_params), training_(training), generation_(generation) {
   validate(model_params_);
@@ -48,10 +57,9 @@ nlohmann::ordered_json IotrbmModel::to_json() const {
                  {"training", params_to_json(training_)},
                  {"generation", params_to_json(generation_)}};
   j["network"] = net.to_json();
-  const char* stops[] = {"completed", "early_stopped", "cancelled"};
   j["training"] = {{"epochs_run", result_->epochs_run},
                    {"best_epoch", result_->best_epoch},
-                   {"stop", stops[static_cast<int>(result_->stop)]},
+                   {"stop", stop_reason_name(result_->stop)},
                    {"reconstruction_error", result_->reconstruction_error},
                    {"validation_rms", result_->validation_rms}};
   return j;

@@ -50,6 +50,10 @@ TransferModel TransferModel::train(const PreparedPairs& prepared, const std::str
     seeder->fit(data);
     out.seeder_ = std::move(seeder);
   }
+  if (const auto* iotrbm = dynamic_cast<const IotrbmModel*>(model.get())) {
+    out.metadata_["epochs_run"] = iotrbm->training_result()->epochs_run;
+    out.metadata_["training_stop"] = stop_reason_name(iotrbm->training_result()->stop);
+  }
   out.model_ = std::move(model);
 
   std::size_t by_labels = 0;

@@ -120,7 +120,7 @@ TEST(TransferPipeline, EvaluationOnTheGeneratedCorpusRanksTheTrivialBaselinesLas
   EvalParams params;
   params.noise_levels = "1";
   params.noise_targets = "input";
-  params.runs = 1;
+  params.repeats = 1;
   const EvalResult result = evaluate(prepared.pairs, prepared.input_side, prepared.output_side, models, splits, params);
   for (std::size_t m = 0; m < models.size(); ++m)
     for (std::size_t c = 0; c < result.conditions.size(); ++c)

@@ -15,7 +15,7 @@ def results(tmp_path_factory):
     corpus = fetrans.synth(tmp_path_factory.mktemp("corpus") / "tiny", preset="tiny", sentences=4, extra_sentences=0)
     # Small protocol: 2 splits, one noise level on two targets (seconds, not minutes).
     return fetrans.evaluate(corpus.root, models=",".join(MODELS), pair=("neutral", "happy"), n_components=8,
-                            splits=2, runs=1, noise_levels="0.1", noise_targets="input,history")
+                            splits=2, repeats=1, noise_levels="0.1", noise_targets="input,history")
 
 
 def numbers(value):

@@ -25,7 +25,7 @@ namespace fetrans {
 
 struct EvalParams {
   int given_frames;
-  int runs;
+  int repeats;
   std::string noise_levels;
   std::string noise_targets;
   std::int64_t seed;
@@ -35,8 +35,8 @@ struct EvalParams {
   void visit(V&& v) {
     v(param("given_frames", given_frames, 6).min(1).max(1000)
           .help("true output frames each model starts from; the error is measured after them"));
-    v(param("runs", runs, 3).min(1).max(1000)
-          .help("repetitions of each stochastic model (mean and std over runs)"));
+    v(param("repeats", repeats, 3).min(1).max(1000)
+          .help("test runs of each stochastic model, each with its own seed (mean and std over them)"));
     v(param("noise_levels", noise_levels, "0.01,0.1,1")
           .help("comma-separated noise sigmas of the robustness table (empty: no table)"));
     v(param("noise_targets", noise_targets, "input,history,both")

@@ -9,6 +9,9 @@
 
 namespace fetrans {
 
+/// "completed", "early_stopped" or "cancelled": how a training run ended, as files spell it.
+const char* stop_reason_name(StopReason stop);
+
 class IotrbmModel : public SequenceModel {
  public:
   IotrbmModel(IotrbmParams model_params = IotrbmParams(), CdParams training = CdParams(),
