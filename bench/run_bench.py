@@ -65,12 +65,14 @@ def run_json(cmd, env=None, label=""):
 
 
 def machine():
-    model = "unknown"
+    model, simd = "unknown", []
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
+            if line.startswith("model name") and model == "unknown":
                 model = line.split(":", 1)[1].strip()
-                break
+            elif line.startswith("flags") and not simd:
+                flags = set(line.split(":", 1)[1].split())
+                simd = [f for f in ("sse4_2", "avx", "avx2", "fma", "avx512f") if f in flags]
     except OSError:
         pass
 
@@ -90,6 +92,7 @@ def machine():
         pass
     return {
         "cpu": model,
+        "simd": simd,
         "cores": os.cpu_count(),
         "memory_gib": mem_gib,
         "os": platform.platform(),
@@ -228,7 +231,8 @@ def summary_markdown(info, rows, missing):
     lines = [
         "# fetrans benchmarks",
         "",
-        f"Machine: {m['cpu']}, {m['cores']} cores, {m['memory_gib']} GiB; commit "
+        f"Machine: {m['cpu']} ({', '.join(m['simd'])}), {m['cores']} cores, "
+        f"{m['memory_gib']} GiB; commit "
         f"`{m['commit'][:12]}`{' (with uncommitted changes)' if m['commit_dirty'] else ''}; "
         f"{m['date']}.",
         f"Load average at the start {', '.join(f'{x:.2f}' for x in m['load_average_start'])}, "
