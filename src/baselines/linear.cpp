@@ -85,12 +85,6 @@ RidgeFit ridge_from_json(const nlohmann::json& j, const std::string& owner, Inde
   return fit;
 }
 
-Index dims_field(const nlohmann::json& j, const char* key, const std::string& owner) {
-  const auto& v = required_field(j, key, owner);
-  if (!v.is_number_integer() || v.get<Index>() < 0)
-    throw InvalidArgument(owner + ": '" + key + "' must be a non-negative integer");
-  return v.get<Index>();
-}
 
 template <class Params>
 Params params_field(const nlohmann::json& j, const std::string& owner) {
@@ -209,7 +203,7 @@ LrModel LrModel::from_json(const nlohmann::json& j) {
   const std::string owner = "LrModel::from_json";
   LrModel model(params_field<LrParams>(j, owner));
   model.ridge_ = ridge_from_json(required_field(j, "ridge", owner), owner,
-                                 dims_field(j, "input_dims", owner), dims_field(j, "output_dims", owner));
+                                 count_field(j, "input_dims", owner), count_field(j, "output_dims", owner));
   model.cv_ = cv_from_json(required_field(j, "cross_validation", owner), owner);
   return model;
 }
@@ -268,8 +262,8 @@ nlohmann::ordered_json ArModel::to_json() const {
 ArModel ArModel::from_json(const nlohmann::json& j) {
   const std::string owner = "ArModel::from_json";
   ArModel model(params_field<ArParams>(j, owner));
-  model.input_dims_ = dims_field(j, "input_dims", owner);
-  const Index no = dims_field(j, "output_dims", owner);
+  model.input_dims_ = count_field(j, "input_dims", owner);
+  const Index no = count_field(j, "output_dims", owner);
   model.ridge_ = ridge_from_json(required_field(j, "ridge", owner), owner,
                                  history_dims(model.input_dims_, no, model.params_.input_order,
                                               model.params_.output_order),

@@ -284,13 +284,10 @@ MlpModel MlpModel::from_json(const nlohmann::json& j) {
   MlpParams params;
   params_from_json(params, required_field(j, "params", owner));
   MlpModel model(params);
-  const auto& ns = required_field(j, "input_dims", owner);
-  const auto& no = required_field(j, "output_dims", owner);
-  if (!ns.is_number_integer() || !no.is_number_integer() || ns.get<Index>() < 0 || no.get<Index>() < 1)
-    throw InvalidArgument(owner + ": 'input_dims' and 'output_dims' must be integers (>= 0, >= 1)");
-  model.input_dims_ = ns.get<Index>();
-  const Index D = history_dims(model.input_dims_, no.get<Index>(), params.input_order, params.output_order);
-  model.network_ = MlpNetwork(D, params.hidden_units, no.get<Index>(), params.activation);
+  model.input_dims_ = count_field(j, "input_dims", owner);
+  const Index no = count_field(j, "output_dims", owner);
+  const Index D = history_dims(model.input_dims_, no, params.input_order, params.output_order);
+  model.network_ = MlpNetwork(D, params.hidden_units, no, params.activation);
   model.theta_ = matrix_from_json(required_field(j, "weights", owner), owner + " weights",
                                   model.network_.parameter_count(), 1);
   return model;

@@ -5,17 +5,6 @@
 
 namespace fetrans {
 
-namespace {
-
-Index dims_field(const nlohmann::json& j, const char* key, const std::string& owner) {
-  const auto& v = required_field(j, key, owner);
-  if (!v.is_number_integer() || v.get<Index>() < 0)
-    throw InvalidArgument(owner + ": '" + key + "' must be a non-negative integer");
-  return v.get<Index>();
-}
-
-}  // namespace
-
 void ZeroVelocityModel::fit(const SequenceSet<double>& train) {
   input_dims_ = train.input_dims();
   output_dims_ = train.output_dims();
@@ -40,8 +29,8 @@ nlohmann::ordered_json ZeroVelocityModel::to_json() const {
 
 ZeroVelocityModel ZeroVelocityModel::from_json(const nlohmann::json& j) {
   ZeroVelocityModel model;
-  model.input_dims_ = dims_field(j, "input_dims", "ZeroVelocityModel::from_json");
-  model.output_dims_ = dims_field(j, "output_dims", "ZeroVelocityModel::from_json");
+  model.input_dims_ = count_field(j, "input_dims", "ZeroVelocityModel::from_json");
+  model.output_dims_ = count_field(j, "output_dims", "ZeroVelocityModel::from_json");
   return model;
 }
 

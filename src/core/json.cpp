@@ -31,6 +31,13 @@ const nlohmann::json& required_field(const nlohmann::json& j, const char* key,
   return j.at(key);
 }
 
+Index count_field(const nlohmann::json& j, const char* key, const std::string& owner) {
+  const auto& v = required_field(j, key, owner);
+  if (!v.is_number_integer() || v.get<Index>() < 0)
+    throw InvalidArgument(owner + ": '" + key + "' must be a non-negative integer, got " + v.dump());
+  return v.get<Index>();
+}
+
 MatrixXd matrix_from_json(const nlohmann::json& j, const std::string& what) {
   const auto& rows = required_field(j, "rows", what);
   const auto& cols = required_field(j, "cols", what);

@@ -19,6 +19,9 @@ MatrixXd matrix_from_json(const nlohmann::json& j, const std::string& what);
 /// A matrix of exactly rows × cols, else ShapeError naming `what` and both shapes.
 MatrixXd matrix_from_json(const nlohmann::json& j, const std::string& what, Index rows, Index cols);
 
+/// j[key] as a non-negative integer (a count or a dimension); InvalidArgument otherwise.
+Index count_field(const nlohmann::json& j, const char* key, const std::string& owner);
+
 /// j[key], or InvalidArgument "<owner>: missing field '<key>'".
 const nlohmann::json& required_field(const nlohmann::json& j, const char* key,
                                      const std::string& owner);
