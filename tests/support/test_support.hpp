@@ -5,11 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <utility>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include <unistd.h>
+
+#include "fetrans/core/errors.hpp"
+#include "fetrans/core/random.hpp"
+#include "fetrans/core/types.hpp"
 
 namespace fetrans::testing {
 
@@ -40,6 +45,26 @@ inline std::filesystem::path fresh_temp_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// The message of the error of type E that f() throws, or "<no error>" when it throws none.
+template <class E = ::fetrans::Error, class F>
+std::string error_of(F&& f) {
+  try {
+    std::forward<F>(f)();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+/// A rows × cols matrix of independent N(0, scale²) draws from `rng`.
+template <class Scalar = double>
+Matrix<Scalar> normal_matrix(Index rows, Index cols, RandomStream& rng, double scale = 1.0) {
+  Matrix<Scalar> m(rows, cols);
+  for (Index c = 0; c < cols; ++c)
+    for (Index r = 0; r < rows; ++r) m(r, c) = static_cast<Scalar>(scale * rng.normal());
+  return m;
 }
 
 }  // namespace fetrans::testing

@@ -10,12 +10,7 @@
 namespace fetrans {
 namespace {
 
-MatrixXd normal_matrix(Index rows, Index cols, RandomStream& rng, double scale = 1.0) {
-  MatrixXd M(rows, cols);
-  for (Index c = 0; c < cols; ++c)
-    for (Index r = 0; r < rows; ++r) M(r, c) = scale * rng.normal();
-  return M;
-}
+using testing::normal_matrix;
 
 TEST(MlpNetwork, GradientMatchesFiniteDifferences) {
   RandomStream rng(testing::test_seed(), {1});

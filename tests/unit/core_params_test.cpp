@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 namespace fetrans {
 namespace {
 
@@ -68,33 +70,23 @@ TEST(Params, SetFromTextParsesAndValidates) {
 }
 
 // The message must name the struct, the parameter and the offending value.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
-
 TEST(Params, OutOfRangeValuesAreRefusedWithNameAndValue) {
   ToyParams p;
-  EXPECT_EQ(error_of([&] { set_param(p, "batch_size", "0"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "batch_size", "0"); }),
             "ToyParams: batch_size (0) is below its minimum 1");
-  EXPECT_EQ(error_of([&] { set_param(p, "batch_size", "100001"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "batch_size", "100001"); }),
             "ToyParams: batch_size (100001) is above its maximum 100000");
-  EXPECT_EQ(error_of([&] { set_param(p, "learning_rate", "0"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "learning_rate", "0"); }),
             "ToyParams: learning_rate (0) must be greater than 0");
-  EXPECT_EQ(error_of([&] { set_param(p, "learning_rate", "nan"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "learning_rate", "nan"); }),
             "ToyParams: learning_rate (nan) must be a finite number");
-  EXPECT_EQ(error_of([&] { set_param(p, "normalise", "median"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "normalise", "median"); }),
             "ToyParams: normalise (median) must be one of: per_dim, global");
-  EXPECT_EQ(error_of([&] { set_param(p, "batch_size", "12x"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "batch_size", "12x"); }),
             "ToyParams: batch_size: cannot read '12x' as an integer");
-  EXPECT_EQ(error_of([&] { set_param(p, "shuffle", "maybe"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "shuffle", "maybe"); }),
             "ToyParams: shuffle: cannot read 'maybe' as a boolean (true/false)");
-  EXPECT_EQ(error_of([&] { set_param(p, "batch", "1"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "batch", "1"); }),
             "ToyParams: unknown parameter 'batch' (known: batch_size, learning_rate, shuffle, "
             "normalise, label)");
   // A refused value leaves the field as it was.
@@ -105,7 +97,7 @@ TEST(Params, ValidateChecksFieldsSetDirectly) {
   ToyParams p;
   EXPECT_NO_THROW(validate(p));
   p.batch_size = -3;
-  EXPECT_EQ(error_of([&] { validate(p); }), "ToyParams: batch_size (-3) is below its minimum 1");
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { validate(p); }), "ToyParams: batch_size (-3) is below its minimum 1");
 }
 
 TEST(Params, JsonRoundTripAndErrors) {
@@ -125,22 +117,22 @@ TEST(Params, JsonRoundTripAndErrors) {
   params_from_json(r, nlohmann::json::parse(R"({"shuffle": false})"));
   EXPECT_FALSE(r.shuffle);
   EXPECT_EQ(r.batch_size, 100);  // absent keys keep their value
-  EXPECT_EQ(error_of([&] { params_from_json(r, nlohmann::json::parse(R"({"batch_size": 2.5})")); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { params_from_json(r, nlohmann::json::parse(R"({"batch_size": 2.5})")); }),
             "ToyParams: batch_size: expected an integer, got 2.5");
-  EXPECT_EQ(error_of([&] { params_from_json(r, nlohmann::json::parse(R"({"batch_size": 0})")); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { params_from_json(r, nlohmann::json::parse(R"({"batch_size": 0})")); }),
             "ToyParams: batch_size (0) is below its minimum 1");
-  EXPECT_EQ(error_of([&] { params_from_json(r, nlohmann::json::parse(R"({"epochs": 3})")); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { params_from_json(r, nlohmann::json::parse(R"({"epochs": 3})")); }),
             "ToyParams: unknown parameter 'epochs' (known: batch_size, learning_rate, shuffle, "
             "normalise, label)");
-  EXPECT_EQ(error_of([&] { params_from_json(r, nlohmann::json::parse("[1]")); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { params_from_json(r, nlohmann::json::parse("[1]")); }),
             "ToyParams: expected a JSON object, got [1]");
-  EXPECT_EQ(error_of([&] { params_from_json(r, nlohmann::json::parse(R"({"batch_size": 1e12})")); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { params_from_json(r, nlohmann::json::parse(R"({"batch_size": 1e12})")); }),
             "ToyParams: batch_size: expected an integer, got 1000000000000.0");
 }
 
 TEST(Params, IntegerOverflowIsRefused) {
   ToyParams p;
-  EXPECT_EQ(error_of([&] { set_param(p, "batch_size", "99999999999"); }),
+  EXPECT_EQ(testing::error_of<InvalidArgument>([&] { set_param(p, "batch_size", "99999999999"); }),
             "ToyParams: batch_size: cannot read '99999999999' as an integer");
 }
 

@@ -12,15 +12,7 @@
 namespace fetrans {
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using testing::error_of;
 
 // The textbook full-matrix recurrence, written independently of the banded implementation.
 DtwResult reference_dtw(const MatrixXd& x, const MatrixXd& y) {

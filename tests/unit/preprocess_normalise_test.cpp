@@ -10,15 +10,7 @@
 namespace fetrans {
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using testing::error_of;
 
 MatrixXd data(std::uint64_t stream) {
   RandomStream rng(testing::test_seed(), {stream});

@@ -12,15 +12,7 @@
 namespace fetrans {
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using testing::error_of;
 
 // 8 frames whose 4 columns are orthogonal, zero-mean ±1 patterns (columns 1-4 of the Sylvester
 // Hadamard matrix), scaled to sample variances 90, 9, 0.9, 0.1 exactly, then rotated by Q.

@@ -11,15 +11,7 @@
 namespace fetrans {
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using testing::error_of;
 
 constexpr Index kStable = 4, kFace = 8, kMarkers = kStable + kFace;
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <cmath>
 
 #include "eigen_near.hpp"
@@ -10,15 +12,7 @@
 namespace fetrans {
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using testing::error_of;
 
 TEST(Resample, LinearHitsFramesAndMidpoints) {
   MatrixXd X(3, 2);

@@ -13,15 +13,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using testing::error_of;
 
 Eigen::Matrix3d rotation(double ax, double ay, double az) {
   return (Eigen::AngleAxisd(az, Eigen::Vector3d::UnitZ()) *
