@@ -49,3 +49,6 @@ fetrans_cli_test(NAME inspect_take REQUIRES cli_corpus ARGS inspect ${S}/corpus/
 fetrans_cli_test(NAME convert_c3d_to_csv REQUIRES cli_corpus
                  ARGS convert ${S}/corpus/spk0_sen001_happy.c3d take.csv
                  STDERR "-> take.csv \\(103 markers, [0-9]+ frames\\)")
+fetrans_cli_test(NAME transfer_refuses_two_inputs_onto_one_output REQUIRES "cli_corpus;cli_lr_model"
+                 ARGS transfer --model ${S}/lr.json --input ${S}/corpus/spk0_sen000_neutral.c3d ${S}/corpus/spk0_sen000_neutral.c3d --out-dir out
+                 EXIT 2 STDERR "two inputs would both be written to 'out/spk0_sen000_neutral_happy.c3d'")

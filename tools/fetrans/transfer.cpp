@@ -1,4 +1,5 @@
 // fetrans transfer: apply a trained model to new neutral takes.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -76,6 +77,9 @@ void setup_transfer(CLI::App& app) {
                             ? state->out
                             : (fs::path(state->out_dir) / (in.stem().string() + "_" + model.to() + in.extension().string())).string());
       check_output_path(outputs.back(), state->force, state->out_dir.empty() ? "--out" : "--out-dir", inputs);
+      if (std::count(outputs.begin(), outputs.end(), outputs.back()) > 1)
+        throw InvalidArgument("--out-dir: two inputs would both be written to '" + outputs.back() +
+                              "' (same file name in different folders)");
     }
     if (!state->out_dir.empty()) fs::create_directories(state->out_dir);
     TransferOptions options;
