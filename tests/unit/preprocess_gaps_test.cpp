@@ -105,8 +105,8 @@ TEST(Gaps, LongGapsAreReportedAndLeft) {
 
 TEST(Gaps, ParamsAreDeclaredOnce) {
   GapParams p;
-  EXPECT_EQ(params_to_json(p).dump(), R"({"max_gap":20,"interpolation":"cubic"})");
-  set_param(p, "interpolation", "linear");
+  EXPECT_EQ(params_to_json(p).dump(), R"({"max_gap":20,"gap_interpolation":"cubic"})");
+  set_param(p, "gap_interpolation", "linear");
   EXPECT_EQ(p.interpolation, Interpolation::Linear);
   p.max_gap = -1;
   MotionClip clip = two_markers();

@@ -65,10 +65,10 @@ TEST(Normalise, JsonRoundTripAndParams) {
   const std::string text = norm.to_json().dump();
   EXPECT_EQ(Normaliser::from_json(nlohmann::json::parse(text)).to_json().dump(), text);
   NormaliseParams p;
-  set_param(p, "mode", "global");
+  set_param(p, "normalise_mode", "global");
   EXPECT_EQ(p.mode, NormaliseMode::Global);
-  EXPECT_EQ(error_of([&] { set_param(p, "mode", "minmax"); }),
-            "NormaliseParams: mode (minmax) must be one of: per_dim, global");
+  EXPECT_EQ(error_of([&] { set_param(p, "normalise_mode", "minmax"); }),
+            "NormaliseParams: normalise_mode (minmax) must be one of: per_dim, global");
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ struct GapParams {
   template <class V>
   void visit(V&& v) {
     v(param("max_gap", max_gap, 20).min(0).help("longest gap (frames) that is filled"));
-    v(param("interpolation", interpolation, Interpolation::Cubic)
+    v(param("gap_interpolation", interpolation, Interpolation::Cubic)
           .choices({{"linear", Interpolation::Linear}, {"cubic", Interpolation::Cubic}})
           .help("how a gap is bridged in time, per marker"));
   }

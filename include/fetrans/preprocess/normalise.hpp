@@ -20,7 +20,7 @@ struct NormaliseParams {
   FETRANS_PARAMS(NormaliseParams)
   template <class V>
   void visit(V&& v) {
-    v(param("mode", mode, NormaliseMode::PerDim)
+    v(param("normalise_mode", mode, NormaliseMode::PerDim)
           .choices({{"per_dim", NormaliseMode::PerDim}, {"global", NormaliseMode::Global}})
           .help("z-score per dimension, or the paper's single global scale"));
   }

@@ -35,7 +35,7 @@ struct StabiliseParams {
   FETRANS_PARAMS(StabiliseParams)
   template <class V>
   void visit(V&& v) {
-    v(param("method", method, StabiliseMethod::Rigid)
+    v(param("stabilise_method", method, StabiliseMethod::Rigid)
           .choices({{"rigid", StabiliseMethod::Rigid},
                     {"similarity", StabiliseMethod::Similarity},
                     {"affine", StabiliseMethod::Affine}})
@@ -44,7 +44,7 @@ struct StabiliseParams {
           .min(-1)
           .help("frame of the neutral take used as reference; -1: the most closed mouth when lip "
                 "markers are named, else the first frame with every stable marker"));
-    v(param("missing", missing, MissingPose::Interpolate)
+    v(param("missing_pose", missing, MissingPose::Interpolate)
           .choices({{"interpolate", MissingPose::Interpolate}, {"fail", MissingPose::Fail}})
           .help("frames with too few stable markers: interpolate the pose, or fail"));
   }
