@@ -20,6 +20,7 @@ option(FETRANS_USE_OPENMP "Parallelise training and generation with OpenMP" ON)
 option(FETRANS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FETRANS_NATIVE "Compile for this machine's CPU (-march=native): faster, not portable" ON)
 option(FETRANS_INSTALL "Generate the install and export rules" ${_fetrans_top_level})
+option(FETRANS_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; ./run fuzz)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -82,4 +83,8 @@ endif()
 
 if(FETRANS_INSTALL)
   include(FetransInstall)
+endif()
+
+if(FETRANS_FUZZ)
+  include(FetransFuzz)
 endif()
