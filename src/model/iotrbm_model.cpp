@@ -22,7 +22,7 @@ IotrbmModel::IotrbmModel(IotrbmParams model_params, CdParams training, Generator
 }
 
 void IotrbmModel::fit(const SequenceSet<double>& train) {
-  result_ = CdTrainer<double>(model_params_, training_).train(train, progress_);
+  result_ = CdTrainer<double>(model_params_, training_).train(train, hooks_);
 }
 
 const Iotrbm<double>& IotrbmModel::network() const {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <optional>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -258,6 +260,158 @@ TEST(CdTrainer, EarlyStoppingKeepsTheBestValidationEpoch) {
   ASSERT_EQ(result.validation_rms.size(), static_cast<std::size_t>(result.epochs_run));
   const auto best = std::min_element(result.validation_rms.begin(), result.validation_rms.end());
   EXPECT_EQ(best - result.validation_rms.begin(), result.best_epoch - 1);
+}
+
+/// Quick parameters with momentum from the second epoch, so that resuming needs the velocities.
+CdParams resumable_params(int threads) {
+  CdParams p = quick_params();
+  p.epochs = 6;
+  p.momentum_warmup_epochs = 1;
+  p.threads = threads;
+  return p;
+}
+
+std::string without_elapsed(nlohmann::ordered_json j) {
+  j.erase("elapsed_seconds");
+  return j.dump();
+}
+
+// Checkpoint after epoch k, JSON text round trip, resume: the same model, histories and final
+// checkpoint, bit for bit, as the run that was never interrupted (1 and 2 threads).
+TEST(CdTrainer, ResumingFromACheckpointIsBitIdentical) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 6, 80, 10);
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    const CdTrainer<double> trainer(small_params(4, 2, 2), resumable_params(threads));
+    const auto straight = trainer.train(data);
+    std::vector<std::string> saved;
+    TrainingHooks<double> hooks;
+    hooks.checkpoint_every = 2;
+    hooks.checkpoint = [&](const TrainingCheckpoint<double>& c) {
+      EXPECT_EQ(c.epoch, 2 * static_cast<int>(saved.size() + 1));
+      saved.push_back(c.to_json().dump());
+    };
+    const auto with_checkpoints = trainer.train(data, hooks);
+    ASSERT_EQ(saved.size(), 3u);
+    EXPECT_EQ(with_checkpoints.model.to_json().dump(), straight.model.to_json().dump());
+    for (std::size_t k : {0u, 1u}) {
+      const auto resume =
+          TrainingCheckpoint<double>::from_json(nlohmann::json::parse(saved[k]));
+      EXPECT_EQ(resume.to_json().dump(), saved[k]);  // lossless
+      std::vector<std::string> later;
+      TrainingHooks<double> resumed_hooks = hooks;
+      resumed_hooks.resume_from = &resume;
+      resumed_hooks.checkpoint = [&](const TrainingCheckpoint<double>& c) {
+        later.push_back(c.to_json().dump());
+      };
+      const auto resumed = trainer.train(data, resumed_hooks);
+      EXPECT_EQ(resumed.model.to_json().dump(), straight.model.to_json().dump());
+      EXPECT_EQ(resumed.reconstruction_error, straight.reconstruction_error);
+      EXPECT_EQ(resumed.validation_rms, straight.validation_rms);
+      EXPECT_EQ(resumed.best_epoch, straight.best_epoch);
+      EXPECT_EQ(resumed.epochs_run, 6);
+      EXPECT_EQ(resumed.stop, straight.stop);
+      ASSERT_FALSE(later.empty());
+      EXPECT_EQ(without_elapsed(nlohmann::ordered_json::parse(later.back())),
+                without_elapsed(nlohmann::ordered_json::parse(saved.back())));
+    }
+  }
+}
+
+// Resuming from the last checkpoint of a finished run returns its result without training, and
+// a longer run (only `epochs` changed) continues it.
+TEST(CdTrainer, ResumingAfterTheEndReturnsAtOnceAndMoreEpochsContinue) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 6, 60, 11);
+  CdParams p = resumable_params(1);
+  std::optional<TrainingCheckpoint<double>> last;
+  TrainingHooks<double> hooks;
+  hooks.checkpoint_every = 1;
+  hooks.checkpoint = [&](const TrainingCheckpoint<double>& c) { last = c; };
+  const auto done = CdTrainer<double>(small_params(3, 2, 2), p).train(data, hooks);
+  ASSERT_TRUE(last.has_value());
+  TrainingHooks<double> again;
+  again.resume_from = &*last;
+  const auto same = CdTrainer<double>(small_params(3, 2, 2), p).train(data, again);
+  EXPECT_EQ(same.model.to_json().dump(), done.model.to_json().dump());
+  EXPECT_EQ(same.epochs_run, done.epochs_run);
+  p.epochs = 9;
+  const auto longer = CdTrainer<double>(small_params(3, 2, 2), p).train(data, again);
+  const auto straight = CdTrainer<double>(small_params(3, 2, 2), p).train(data);
+  EXPECT_EQ(longer.epochs_run, 9);
+  EXPECT_EQ(longer.model.to_json().dump(), straight.model.to_json().dump());
+  EXPECT_EQ(longer.validation_rms, straight.validation_rms);
+}
+
+TEST(CdTrainer, ResumingRejectsAnotherConfigurationOrData) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 6, 60, 12);
+  CdParams p = resumable_params(1);
+  p.epochs = 2;
+  std::optional<TrainingCheckpoint<double>> last;
+  TrainingHooks<double> hooks;
+  hooks.checkpoint_every = 2;
+  hooks.checkpoint = [&](const TrainingCheckpoint<double>& c) { last = c; };
+  CdTrainer<double>(small_params(3, 2, 2), p).train(data, hooks);
+  ASSERT_TRUE(last.has_value());
+  TrainingHooks<double> resume;
+  resume.resume_from = &*last;
+  auto message = [&](const IotrbmParams& mp, const CdParams& cp, const SequenceSet<double>& d) {
+    try {
+      CdTrainer<double>(mp, cp).train(d, resume);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CdParams other = p;
+  other.seed += 1;
+  EXPECT_NE(message(small_params(3, 2, 2), other, data).find("seed"), std::string::npos);
+  EXPECT_NE(message(small_params(5, 2, 2), p, data).find("hidden_units"), std::string::npos);
+  const auto fewer = teacher_sequences(teacher, 6, 50, 12);
+  EXPECT_NE(message(small_params(3, 2, 2), p, fewer).find("not the same data"), std::string::npos);
+  // Malformed checkpoint files name the entry.
+  auto j = nlohmann::json::parse(last->to_json().dump());
+  j["reconstruction_error"].push_back(1.0);
+  EXPECT_THROW(TrainingCheckpoint<double>::from_json(j), InvalidArgument);
+  j = nlohmann::json::parse(last->to_json().dump());
+  j["velocity"]["W"]["cols"] = 4;
+  EXPECT_THROW(TrainingCheckpoint<double>::from_json(j), InvalidArgument);
+  EXPECT_THROW(TrainingCheckpoint<float>::from_json(nlohmann::json::parse(last->to_json().dump())),
+               InvalidArgument);  // double checkpoint, float trainer
+}
+
+// The cancellation flag stops training after the current minibatch and returns the best model
+// of the finished epochs: set during epoch 3, the result is the 2-epoch run's.
+TEST(CdTrainer, CancellationFlagStopsAfterTheMinibatchWithTheBestModelSoFar) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 6, 80, 13);
+  CdParams p = resumable_params(2);
+  std::atomic<bool> cancel{false};
+  int checkpoints = 0;
+  TrainingHooks<double> hooks;
+  hooks.cancel = &cancel;
+  hooks.checkpoint_every = 1;
+  hooks.checkpoint = [&](const TrainingCheckpoint<double>&) { ++checkpoints; };
+  hooks.progress = [&](const TrainingProgress& progress) {
+    if (progress.epoch == 2) cancel = true;
+    return true;
+  };
+  const auto cancelled = CdTrainer<double>(small_params(3, 2, 2), p).train(data, hooks);
+  EXPECT_EQ(cancelled.stop, StopReason::Cancelled);
+  EXPECT_EQ(cancelled.epochs_run, 2);
+  EXPECT_EQ(checkpoints, 2);
+  p.epochs = 2;
+  const auto two = CdTrainer<double>(small_params(3, 2, 2), p).train(data);
+  EXPECT_EQ(cancelled.model.to_json().dump(), two.model.to_json().dump());
+  EXPECT_EQ(cancelled.validation_rms, two.validation_rms);
+  // Set before training: no epoch finishes, the initial model comes back.
+  const auto at_once = CdTrainer<double>(small_params(3, 2, 2), p).train(data, hooks);
+  EXPECT_EQ(at_once.stop, StopReason::Cancelled);
+  EXPECT_EQ(at_once.epochs_run, 0);
+  EXPECT_EQ(at_once.best_epoch, 0);
+  EXPECT_TRUE(at_once.reconstruction_error.empty());
 }
 
 TEST(CdTrainer, RejectsDataWithoutTrainingFrames) {

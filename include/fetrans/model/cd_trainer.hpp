@@ -16,6 +16,7 @@
 /// frame; Nh = 3: 43,000. The element-wise work (sigmoids, Bernoulli draws, M·No Gaussian
 /// history-noise draws per frame) is O(Nh + M·No) per frame and dominates at small Nh.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -119,6 +120,54 @@ struct TrainingResult {
   StopReason stop = StopReason::Completed;
 };
 
+/// Everything needed to continue a training run exactly where it stopped, taken after an epoch.
+/// A run resumed from a checkpoint (TrainingHooks::resume_from) gives the same model and
+/// histories, bit for bit, as the run that was never interrupted: every random draw is keyed by
+/// (seed, epoch, minibatch, row), so no generator state needs saving.
+template <class Scalar>
+struct TrainingCheckpoint {
+  int epoch = 0;                   ///< 1-based, the epoch just finished
+  Iotrbm<Scalar> model;            ///< the model after `epoch`
+  IotrbmGradient<Scalar> velocity; ///< the momentum velocities after `epoch`
+  Iotrbm<Scalar> best_model;       ///< the best validation epoch's model (the last without validation)
+  int best_epoch = 0;              ///< 1-based epoch of best_model
+  std::vector<double> reconstruction_error;  ///< per epoch, `epoch` values
+  std::vector<double> validation_rms;        ///< per epoch, `epoch` values (empty without validation)
+  int growing_epochs = 0;          ///< divergence counter: epochs in a row of growing error
+  /// The weight norms of W, C, P, D, Q (squared Frobenius) before each epoch and after the last:
+  /// (epoch + 1) × 5, for naming the parameter that diverged.
+  MatrixXd weight_norms;
+  double elapsed_seconds = 0.0;    ///< training time so far, summed over resumed runs
+  CdParams params;                 ///< the trainer's parameters (a resume must match, but for
+                                   ///< epochs and threads)
+  Index training_frames = 0;       ///< valid training frames (a resume must see the same data)
+  Index validation_frames = 0;     ///< valid validation frames
+
+  int epochs_since_best() const { return epoch - best_epoch; }
+
+  /// As JSON ("format": "fetrans-training-checkpoint"), matrices in core/json.hpp's form, so
+  /// every number reads back exactly.
+  nlohmann::ordered_json to_json() const;
+  /// Reads what to_json() wrote; wrong keys, types or shapes throw InvalidArgument / ShapeError
+  /// naming the entry.
+  static TrainingCheckpoint from_json(const nlohmann::json& j);
+};
+
+/// Optional hooks of CdTrainer::train: progress, periodic checkpoints, resuming, cancellation.
+template <class Scalar>
+struct TrainingHooks {
+  ProgressCallback progress;   ///< after each epoch; returning false cancels
+  int checkpoint_every = 0;    ///< hand `checkpoint` a checkpoint after every this many epochs
+                               ///< (epoch % checkpoint_every == 0); 0: never
+  std::function<void(const TrainingCheckpoint<Scalar>&)> checkpoint;  ///< the checkpoint sink
+  const TrainingCheckpoint<Scalar>* resume_from = nullptr;  ///< continue after this checkpoint
+  /// Checked after every minibatch: once true, training stops after the current minibatch with
+  /// StopReason::Cancelled and returns the best model of the finished epochs (the model of the
+  /// interrupted epoch is dropped; the last checkpoint stays what the sink last got). Cancelled
+  /// before the first epoch ends, it returns the initial model with best_epoch 0.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
 template <class Scalar>
 class CdTrainer {
  public:
@@ -132,6 +181,12 @@ class CdTrainer {
   /// to more than twice its minimum. Nothing non-finite is ever returned.
   TrainingResult<Scalar> train(const SequenceSet<Scalar>& data,
                                const ProgressCallback& progress = {}) const;
+  /// The same with hooks. Resuming checks that the checkpoint matches this trainer (model shape,
+  /// every CdParams but epochs and threads, the numbers of training and validation frames) and
+  /// throws InvalidArgument naming the first mismatch. A checkpoint taken at or after the run's
+  /// end (epochs reached, or patience exhausted) returns its best model at once.
+  TrainingResult<Scalar> train(const SequenceSet<Scalar>& data,
+                               const TrainingHooks<Scalar>& hooks) const;
 
   const IotrbmParams& model_params() const { return model_params_; }
   const CdParams& params() const { return params_; }
@@ -153,4 +208,5 @@ void set_autoregressive(Iotrbm<Scalar>& model, const RidgeFit& fit);
 
 }  // namespace fetrans
 
+#include "fetrans/model/cd_checkpoint_impl.hpp"
 #include "fetrans/model/cd_trainer_impl.hpp"

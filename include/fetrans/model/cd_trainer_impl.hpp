@@ -168,10 +168,44 @@ void fill_normal(Matrix<Scalar>& m, double scale, RandomStream& rng) {
 
 /// Squared Frobenius norms of W, C, P, D, Q, in that order (for naming a diverging parameter).
 template <class Scalar>
-std::vector<double> weight_norms(const Iotrbm<Scalar>& m) {
-  return {static_cast<double>(m.W().squaredNorm()), static_cast<double>(m.C().squaredNorm()),
-          static_cast<double>(m.P().squaredNorm()), static_cast<double>(m.D().squaredNorm()),
-          static_cast<double>(m.Q().squaredNorm())};
+RowVectorXd weight_norms(const Iotrbm<Scalar>& m) {
+  RowVectorXd n(5);
+  n << static_cast<double>(m.W().squaredNorm()), static_cast<double>(m.C().squaredNorm()),
+      static_cast<double>(m.P().squaredNorm()), static_cast<double>(m.D().squaredNorm()),
+      static_cast<double>(m.Q().squaredNorm());
+  return n;
+}
+
+/// Throws InvalidArgument unless `state` continues a run of these parameters on this data.
+template <class Scalar>
+void check_resume(const TrainingCheckpoint<Scalar>& state, const IotrbmParams& model_params,
+                  const CdParams& params, const SequenceSet<Scalar>& data, Index training_frames,
+                  Index validation_frames) {
+  const std::string where = "CdTrainer::train: cannot resume from the checkpoint of epoch " +
+                            std::to_string(state.epoch) + ": ";
+  const auto model_now = params_to_json(model_params), model_then = params_to_json(state.model.params());
+  for (const auto& item : model_now.items())
+    if (model_then.at(item.key()) != item.value())
+      throw InvalidArgument(where + "it has " + item.key() + " = " +
+                            model_then.at(item.key()).dump() + ", this trainer " +
+                            item.value().dump());
+  if (state.model.input_dims() != data.input_dims() ||
+      state.model.output_dims() != data.output_dims())
+    throw InvalidArgument(where + "its model maps " + std::to_string(state.model.input_dims()) +
+                          " input to " + std::to_string(state.model.output_dims()) +
+                          " output dimensions, the data has " + std::to_string(data.input_dims()) +
+                          " and " + std::to_string(data.output_dims()));
+  const auto now = params_to_json(params), then = params_to_json(state.params);
+  for (const auto& item : now.items())
+    if (item.key() != "epochs" && item.key() != "threads" && then.at(item.key()) != item.value())
+      throw InvalidArgument(where + "it was trained with " + item.key() + " = " +
+                            then.at(item.key()).dump() + ", this trainer has " +
+                            item.value().dump() + " (only epochs and threads may change)");
+  if (state.training_frames != training_frames || state.validation_frames != validation_frames)
+    throw InvalidArgument(where + "it saw " + std::to_string(state.training_frames) +
+                          " training and " + std::to_string(state.validation_frames) +
+                          " validation frames, this data has " + std::to_string(training_frames) +
+                          " and " + std::to_string(validation_frames) + " (not the same data?)");
 }
 
 }  // namespace detail
@@ -209,12 +243,23 @@ CdTrainer<Scalar>::CdTrainer(const IotrbmParams& model_params, const CdParams& p
 template <class Scalar>
 TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
                                                 const ProgressCallback& progress) const {
+  TrainingHooks<Scalar> hooks;
+  hooks.progress = progress;
+  return train(data, hooks);
+}
+
+template <class Scalar>
+TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
+                                                const TrainingHooks<Scalar>& hooks) const {
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   const CdParams& cp = params_;
   const int n_in = model_params_.input_order, m_out = model_params_.output_order;
   const auto seed = static_cast<std::uint64_t>(cp.seed);
   const int threads = resolve_threads(cp.threads);
+  if (hooks.checkpoint_every < 0)
+    throw InvalidArgument("CdTrainer::train: checkpoint_every (" +
+                          std::to_string(hooks.checkpoint_every) + ") must be >= 0");
 
   // Hold out whole sequences, chosen by a seeded shuffle.
   std::vector<Index> order(static_cast<std::size_t>(data.size()));
@@ -245,18 +290,51 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
                           "most max(M, N-1) = " + std::to_string(t0) + " frames");
   const bool validating = !val_frames.empty();
 
-  // Initialisation: small Gaussian weights, slightly negative hidden biases, optionally the AR
-  // ridge solution for C, P and c.
-  Iotrbm<Scalar> model(model_params_, data.input_dims(), data.output_dims());
-  {
-    RandomStream rng(seed, {detail::kCdInit});
-    detail::fill_normal(model.W(), cp.init_scale, rng);
-    detail::fill_normal(model.directed(), cp.init_scale, rng);
-    model.d().setConstant(static_cast<Scalar>(cp.hidden_bias_init));
+  TrainingCheckpoint<Scalar> state;
+  if (hooks.resume_from) {
+    state = *hooks.resume_from;
+    detail::check_resume(state, model_params_, cp, data, static_cast<Index>(train_frames.size()),
+                         static_cast<Index>(val_frames.size()));
+    state.params = cp;
+  } else {
+    // Initialisation: small Gaussian weights, slightly negative hidden biases, optionally the AR
+    // ridge solution for C, P and c.
+    Iotrbm<Scalar> model(model_params_, data.input_dims(), data.output_dims());
+    {
+      RandomStream rng(seed, {detail::kCdInit});
+      detail::fill_normal(model.W(), cp.init_scale, rng);
+      detail::fill_normal(model.directed(), cp.init_scale, rng);
+      model.d().setConstant(static_cast<Scalar>(cp.hidden_bias_init));
+    }
+    if (cp.ar_init)
+      set_autoregressive(model, fit_autoregressive(data, train_frames, n_in, m_out, cp.ar_ridge));
+    state.velocity = IotrbmGradient<Scalar>::zeros(model.output_dims(), model.hidden_units(),
+                                                   model.history_dims());
+    state.weight_norms = detail::weight_norms(model);
+    state.best_model = model;
+    state.model = std::move(model);
+    state.params = cp;
+    state.training_frames = static_cast<Index>(train_frames.size());
+    state.validation_frames = static_cast<Index>(val_frames.size());
   }
-  if (cp.ar_init)
-    set_autoregressive(model, fit_autoregressive(data, train_frames, n_in, m_out, cp.ar_ridge));
+  const double elapsed_before = state.elapsed_seconds;
+  auto finish = [&state](StopReason stop) {
+    TrainingResult<Scalar> result;
+    result.model = state.best_model;
+    result.epochs_run = state.epoch;
+    result.best_epoch = state.best_epoch;
+    result.reconstruction_error = state.reconstruction_error;
+    result.validation_rms = state.validation_rms;
+    result.stop = stop;
+    return result;
+  };
+  auto patience_exhausted = [&] {
+    return validating && cp.patience > 0 && state.epochs_since_best() >= cp.patience;
+  };
+  if (state.epoch > 0 && patience_exhausted()) return finish(StopReason::EarlyStopped);
 
+  Iotrbm<Scalar>& model = state.model;
+  auto& velocity = state.velocity;
   const Index no = model.output_dims(), nh = model.hidden_units(), dx = model.history_dims();
   const Index batch_rows = std::min<Index>(cp.batch_size, static_cast<Index>(train_frames.size()));
   // Chunks depend on the batch size only (at most 50 rows each: two for the default batch of
@@ -267,7 +345,6 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
     ws.grad = IotrbmGradient<Scalar>::zeros(no, nh, dx);
     ws.streams.reserve(static_cast<std::size_t>((batch_rows + n_chunks - 1) / n_chunks));
   }
-  auto velocity = IotrbmGradient<Scalar>::zeros(no, nh, dx);
   IotrbmGradient<Scalar> total = velocity;
   // Row-wise step sizes of A = [C P; D Q]: the first No rows are C and P.
   Vector<Scalar> rate_a(no + nh);
@@ -276,17 +353,15 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
   const auto eps = static_cast<Scalar>(cp.learning_rate);
   const auto decay = static_cast<Scalar>(cp.weight_decay);
 
-  TrainingResult<Scalar> result;
-  result.model = model;
-  double best_val = std::numeric_limits<double>::infinity();
+  double best_val = validating && state.best_epoch > 0
+                        ? state.validation_rms[static_cast<std::size_t>(state.best_epoch - 1)]
+                        : std::numeric_limits<double>::infinity();
   double min_error = std::numeric_limits<double>::infinity();
-  int growing = 0;
-  // norms_history[e]: the weight norms before epoch e + 1.
-  std::vector<std::vector<double>> norms_history{detail::weight_norms(model)};
+  for (double r : state.reconstruction_error) min_error = std::min(min_error, r);
   std::vector<FrameIndex> shuffled = train_frames;
   static const char* const kWeightNames[] = {"W", "C", "P", "D", "Q"};
 
-  for (int e = 0; e < cp.epochs; ++e) {
+  for (int e = state.epoch; e < cp.epochs; ++e) {
     const int epoch = e + 1;
     const auto epoch_id = static_cast<std::uint64_t>(e);
     shuffled = train_frames;
@@ -328,22 +403,25 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
         throw NumericalError(epoch, bad,
                              "became non-finite in minibatch " + std::to_string(batch + 1) +
                                  " (learning rates too large?)");
+      if (hooks.cancel && hooks.cancel->load(std::memory_order_relaxed))
+        return finish(StopReason::Cancelled);
     }
     const double recon = std::sqrt(squared_error / (static_cast<double>(shuffled.size()) *
                                                     static_cast<double>(no)));
-    result.reconstruction_error.push_back(recon);
-    const bool grew = e > 0 && recon > result.reconstruction_error[static_cast<std::size_t>(e - 1)];
-    growing = grew ? growing + 1 : 0;
+    const bool grew = e > 0 && recon > state.reconstruction_error.back();
+    state.reconstruction_error.push_back(recon);
+    state.growing_epochs = grew ? state.growing_epochs + 1 : 0;
+    const int growing = state.growing_epochs;
     min_error = std::min(min_error, recon);
     if (!std::isfinite(recon) || (growing >= cp.divergence_epochs && recon > 2 * min_error)) {
       // Name the weight matrix whose norm grew the most since the error started growing.
-      const auto& then = norms_history[static_cast<std::size_t>(growing > 0 ? e - growing + 1 : e)];
-      const auto now = detail::weight_norms(model);
-      std::size_t worst = 0;
+      const RowVectorXd then = state.weight_norms.row(growing > 0 ? e - growing + 1 : e);
+      const RowVectorXd now = detail::weight_norms(model);
+      Index worst = 0;
       double worst_ratio = -1;
-      for (std::size_t i = 0; i < now.size(); ++i) {
-        const double ratio = now[i] / std::max(then[i], std::numeric_limits<double>::min());
-        if (now[i] > 0 && ratio > worst_ratio) worst_ratio = ratio, worst = i;
+      for (Index i = 0; i < now.size(); ++i) {
+        const double ratio = now(i) / std::max(then(i), std::numeric_limits<double>::min());
+        if (now(i) > 0 && ratio > worst_ratio) worst_ratio = ratio, worst = i;
       }
       const std::string grown = std::string(kWeightNames[worst]) + " grew the most (x" +
                                 std::to_string(std::sqrt(worst_ratio)) +
@@ -356,39 +434,38 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
                                " epochs to " + std::to_string(recon) + " (minimum " +
                                std::to_string(min_error) + "); " + grown);
     }
-    norms_history.push_back(detail::weight_norms(model));
+    state.weight_norms.conservativeResize(state.weight_norms.rows() + 1, Eigen::NoChange);
+    state.weight_norms.bottomRows(1) = detail::weight_norms(model);
 
     double val = std::numeric_limits<double>::quiet_NaN();
     if (validating) {
       val = detail::validation_rms(model, data, val_frames, cp.validation_steps);
-      result.validation_rms.push_back(val);
+      state.validation_rms.push_back(val);
       if (!std::isfinite(val)) throw NumericalError(epoch, "validation RMS", "is not finite");
     }
-    result.epochs_run = epoch;
+    state.epoch = epoch;
     if (!validating || val < best_val) {
       best_val = validating ? val : best_val;
-      result.model = model;
-      result.best_epoch = epoch;
+      state.best_model = model;
+      state.best_epoch = epoch;
     }
-    if (progress) {
+    state.elapsed_seconds =
+        elapsed_before + std::chrono::duration<double>(Clock::now() - started).count();
+    if (hooks.checkpoint && hooks.checkpoint_every > 0 && epoch % hooks.checkpoint_every == 0)
+      hooks.checkpoint(state);
+    if (hooks.progress) {
       TrainingProgress p;
       p.epoch = epoch;
       p.epochs = cp.epochs;
       p.reconstruction_error = recon;
       p.validation_rms = val;
-      p.elapsed_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+      p.elapsed_seconds = state.elapsed_seconds;
       p.eta_seconds = p.elapsed_seconds / epoch * (cp.epochs - epoch);
-      if (!progress(p)) {
-        result.stop = StopReason::Cancelled;
-        break;
-      }
+      if (!hooks.progress(p)) return finish(StopReason::Cancelled);
     }
-    if (validating && cp.patience > 0 && epoch - result.best_epoch >= cp.patience) {
-      result.stop = StopReason::EarlyStopped;
-      break;
-    }
+    if (patience_exhausted()) return finish(StopReason::EarlyStopped);
   }
-  return result;
+  return finish(StopReason::Completed);
 }
 
 }  // namespace fetrans

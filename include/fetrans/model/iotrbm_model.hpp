@@ -22,7 +22,7 @@ class IotrbmModel : public SequenceModel {
   int output_order() const override { return model_params_.output_order; }
   bool stochastic() const override { return !generation_.deterministic; }
 
-  /// Trains by CD-k; the progress callback (if set) sees every epoch and may cancel.
+  /// Trains by CD-k with the hooks set (progress, checkpoints, resume, cancellation).
   void fit(const SequenceSet<double>& train) override;
   /// Online generation (MODEL.md section 3) with generation.seed replaced by `seed`. When more
   /// than max(M, N − 1) initial frames are given, generation starts after all of them.
@@ -32,7 +32,10 @@ class IotrbmModel : public SequenceModel {
   nlohmann::ordered_json to_json() const override;
   static IotrbmModel from_json(const nlohmann::json& j);
 
-  void set_progress(ProgressCallback progress) { progress_ = std::move(progress); }
+  void set_progress(ProgressCallback progress) { hooks_.progress = std::move(progress); }
+  /// Checkpoints, resuming and cancellation for the next fit (cd_trainer.hpp); replaces the
+  /// progress callback too. The resume_from and cancel pointees must outlive fit().
+  void set_training_hooks(TrainingHooks<double> hooks) { hooks_ = std::move(hooks); }
   const IotrbmParams& model_params() const { return model_params_; }
   const CdParams& training_params() const { return training_; }
   const GeneratorParams& generation_params() const { return generation_; }
@@ -45,7 +48,7 @@ class IotrbmModel : public SequenceModel {
   IotrbmParams model_params_;
   CdParams training_;
   GeneratorParams generation_;
-  ProgressCallback progress_;
+  TrainingHooks<double> hooks_;
   std::optional<TrainingResult<double>> result_;
 };
 
