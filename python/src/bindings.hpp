@@ -16,6 +16,10 @@ void bind_eval(py::module_& m);
 void bind_io(py::module_& m);
 /// Corpora: Take, Corpus, synth.
 void bind_corpus(py::module_& m);
+/// Pca, Stabiliser, HeadPose, fit_pose, apply_head_motion.
+void bind_preprocess(py::module_& m);
+/// Iotrbm, CdTrainer, Generator, GeneratorStream, history_rows.
+void bind_model(py::module_& m);
 /// TransferModel, load, evaluate.
 void bind_transfer(py::module_& m);
 

@@ -39,6 +39,8 @@ void bind_corpus(py::module_& m) {
       .def_readonly("takes", &Corpus::takes, "the takes (a list of Take)")
       .def_property_readonly("marker_names", [](const Corpus& c) { return c.marker_set.names; },
                              "the markers in file order")
+      .def_property_readonly("stabilisation_markers", [](const Corpus& c) { return c.marker_set.stabilisation; },
+                             "the markers rigid with the skull that stabilisation fits (for Stabiliser)")
       .def_property_readonly("metadata", [](const Corpus& c) { return json_to_data(c.metadata); },
                              "free facts about the corpus, as a dict")
       .def("take", &Corpus::take, py::arg("id"), "the take with this id (ValueError when absent)")

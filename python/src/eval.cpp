@@ -39,9 +39,9 @@ void bind_eval(py::module_& m) {
 
   m.def(
       "dtw",
-      [](const Eigen::Ref<const MatrixXd>& x, const Eigen::Ref<const MatrixXd>& y, const py::kwargs& kwargs) {
-        DtwParams params;
-        set_params(params, kwargs);
+      [](const Eigen::Ref<const MatrixXd>& x, const Eigen::Ref<const MatrixXd>& y, const py::object& params_object,
+         const py::kwargs& kwargs) {
+        const DtwParams params = params_from<DtwParams>(params_object, kwargs);
         DtwResult result;
         VectorXd time_map;
         {
@@ -60,8 +60,9 @@ void bind_eval(py::module_& m) {
         out["time_map"] = time_map;
         return out;
       },
-      py::arg("x"), py::arg("y"),
-      "DTW of x (n × #dims, one row per frame) against y (m × #dims); keywords as DtwParams. "
+      py::arg("x"), py::arg("y"), py::arg("params") = py::none(),
+      "DTW of x (n × #dims, one row per frame) against y (m × #dims); params: a DtwParams, "
+      "keywords (band, open_end, derivative) override it. "
       "Returns {cost, normalised_cost, path: #steps × 2 (i, j) from (0, 0), time_map: n "
       "(the mean y frame matched to each x frame)}.");
 }

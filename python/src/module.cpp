@@ -7,5 +7,7 @@ PYBIND11_MODULE(_core, m) {
   fetrans::python::bind_eval(m);
   fetrans::python::bind_io(m);
   fetrans::python::bind_corpus(m);
+  fetrans::python::bind_preprocess(m);
+  fetrans::python::bind_model(m);
   fetrans::python::bind_transfer(m);
 }

@@ -31,6 +31,16 @@ void set_params(Params& params, const py::dict& kwargs) {
   params_from_json(params, j);
 }
 
+/// The parameters of a low-level class: a copy of `params` (a bound Params object, or None for
+/// the defaults) with the keywords set on top.
+template <class Params>
+Params params_from(const py::object& params, const py::kwargs& kwargs) {
+  Params out = params.is_none() ? Params() : params.cast<Params>();
+  set_params(out, kwargs);
+  validate(out);
+  return out;
+}
+
 template <class Params>
 py::dict params_dict(const Params& params) {
   py::dict d;

@@ -12,6 +12,7 @@
 #include "fetrans/eval/tables.hpp"
 #include "fetrans/transfer/transfer_model.hpp"
 #include "params.hpp"
+#include "progress.hpp"
 
 namespace fetrans::python {
 
@@ -120,22 +121,7 @@ class PyTransferModel {
     const Corpus corpus = corpus_of(data);
     const auto [from, to] = pair_of(pair);
     std::exception_ptr callback_error;
-    ProgressCallback report;
-    if (!progress.is_none())
-      report = [&](const TrainingProgress& p) {
-        py::gil_scoped_acquire acquire;
-        try {
-          py::dict d;
-          d["epoch"] = p.epoch, d["epochs"] = p.epochs, d["reconstruction_error"] = p.reconstruction_error;
-          d["validation_rms"] = p.validation_rms, d["elapsed_seconds"] = p.elapsed_seconds;
-          d["eta_seconds"] = p.eta_seconds;
-          const py::object r = progress(d);
-          return r.is_none() || r.cast<bool>();
-        } catch (...) {  // cancels training; re-raised below
-          callback_error = std::current_exception();
-          return false;
-        }
-      };
+    const ProgressCallback report = python_progress(progress, callback_error);
     std::shared_ptr<TransferModel> model;
     {
       py::gil_scoped_release release;

@@ -1,0 +1,21 @@
+#pragma once
+// A Python progress callback as the trainer's ProgressCallback.
+
+#include <pybind11/pybind11.h>
+
+#include <exception>
+
+#include "fetrans/model/cd_trainer.hpp"
+
+namespace fetrans::python {
+
+namespace py = pybind11;
+
+/// Calls `progress(dict)` after each epoch (with the GIL held): the dict has epoch, epochs,
+/// reconstruction_error, validation_rms, elapsed_seconds, eta_seconds. Returning False cancels;
+/// an exception cancels too and is stored in `error`, for the caller to rethrow once training
+/// has returned. An empty callback for None. The callback holds `progress` and `error` by
+/// reference (no reference count to touch without the GIL): use it only while both live.
+ProgressCallback python_progress(const py::object& progress, std::exception_ptr& error);
+
+}  // namespace fetrans::python
