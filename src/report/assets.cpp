@@ -186,15 +186,18 @@ const char* const kPlayerScript = R"JS(
     plot = { left: 48, right: width - 12, top: 10, bottom: height - 22 - labelRows };
     var top = 0;
     for (var t = 0; t < F; ++t) if (error[t] > top) top = error[t];
-    top = top > 0 ? top * 1.1 : 1;
+    // About four grid lines at 1, 2 or 5 × 10^k mm.
+    var tick = Math.pow(10, Math.floor(Math.log10(top > 0 ? top / 4 : 0.25)));
+    if (top / tick > 20) tick *= 5; else if (top / tick > 8) tick *= 2;
+    top = Math.max(tick, Math.ceil(top / tick) * tick);
     var w = plot.right - plot.left, h = plot.bottom - plot.top;
     g.fillStyle = '#fbfcfd'; g.fillRect(0, 0, width, height);
     g.strokeStyle = '#d8dde1'; g.fillStyle = '#5b6770'; g.font = '11px system-ui, sans-serif';
     g.textAlign = 'right';
-    for (var i = 0; i <= 4; ++i) {
-      var y = plot.bottom - h * i / 4;
+    for (var i = 0; i * tick <= top + 1e-9; ++i) {
+      var y = plot.bottom - h * i * tick / top;
       g.beginPath(); g.moveTo(plot.left, y + 0.5); g.lineTo(plot.right, y + 0.5); g.stroke();
-      g.fillText((top * i / 4).toFixed(top < 4 ? 2 : 1), plot.left - 4, y + 4);
+      g.fillText(+(i * tick).toFixed(6) + '', plot.left - 4, y + 4);
     }
     g.textAlign = 'center';
     var seconds = F / fps, step = Math.pow(10, Math.floor(Math.log10(Math.max(seconds, 1e-3) / 5)));
@@ -247,6 +250,11 @@ const char* const kPlayerScript = R"JS(
   }
 
   var frame = 0, playing = false, speed = 1, position = 0, last = null, drawn = 0;
+  // #selftest (the browser test) plays on timers: headless Chromium under a virtual time
+  // budget never fires requestAnimationFrame.
+  var selftest = /selftest/.test(location.hash);
+  var schedule = selftest ? function (f) { setTimeout(function () { f(performance.now()); }, 16); }
+                          : function (f) { requestAnimationFrame(f); };
   function show(f) {
     frame = f;
     drawViews(f);
@@ -274,14 +282,22 @@ const char* const kPlayerScript = R"JS(
     if (position * fps >= F) position = 0;  // loop
     var f = Math.min(F - 1, Math.floor(position * fps));
     if (f !== frame) show(f);
-    if (drawn === 12) fetransStatus('rendered', { 'frames-drawn': drawn });  // played through rAF
-    requestAnimationFrame(tick);
+    if (selftest && drawn === 12) finishSelftest();
+    else schedule(tick);
+  }
+  // After a few frames of playback: pause, scrub to the last frame, check the readout.
+  function finishSelftest() {
+    setPlaying(false);
+    scrub.value = String(F - 1);
+    scrub.dispatchEvent(new Event('input'));
+    var ok = frame === F - 1 && readout.textContent.indexOf('frame ' + F + ' / ' + F) === 0;
+    fetransStatus(ok ? 'rendered' : 'selftest failed', { 'frames-drawn': drawn, 'seek': ok ? 'ok' : readout.textContent });
   }
   function setPlaying(on) {
     playing = on;
     playButton.textContent = on ? 'Pause' : 'Play';
     last = null;
-    if (on) requestAnimationFrame(tick);
+    if (on) schedule(tick);
   }
 
   playButton.addEventListener('click', function () { setPlaying(!playing); });
@@ -312,8 +328,8 @@ const char* const kPlayerScript = R"JS(
   var pixels = ctx.getImageData(0, 0, canvas.width, canvas.height).data, inked = 0;
   for (var p = 0; p < pixels.length; p += 16)
     if (Math.abs(pixels[p] - 251) + Math.abs(pixels[p + 1] - 252) + Math.abs(pixels[p + 2] - 253) > 24) ++inked;
-  fetransStatus(/autoplay/.test(location.hash) ? 'playing' : 'rendered', { 'inked-pixels': inked, 'frames-drawn': drawn });
-  if (/autoplay/.test(location.hash)) setPlaying(true);
+  fetransStatus(selftest ? 'playing' : 'rendered', { 'inked-pixels': inked, 'frames-drawn': drawn });
+  if (selftest || /autoplay/.test(location.hash)) setPlaying(true);
 })();
 )JS";
 

@@ -188,10 +188,7 @@ std::string transfer_report_html(const TransferReportData& data) {
   const RowVectorXd mean = finite_mean(input.data);
   const MatrixXd pose = Eigen::Map<const MatrixXd>(mean.data(), dims, markers).transpose();
   const std::vector<ViewAxes> views = view_axes(pose);
-  MatrixXd front(markers, 2);
-  front.col(0) = views[0].right_sign * pose.col(views[0].right_axis);
-  front.col(1) = views[0].up_sign * pose.col(views[0].up_axis);
-  const auto links = wireframe_links(front);
+  const auto links = wireframe_links(pose);
 
   const bool has_truth = data.truth.has_value();
   const VectorXd error = data.frame_error();

@@ -11,9 +11,8 @@ namespace fetrans {
 
 std::vector<std::array<int, 2>> wireframe_links(const Eigen::Ref<const MatrixXd>& points, int neighbours,
                                                 double max_ratio) {
-  if (points.cols() != 2)
-    throw ShapeError("wireframe_links: points has " + std::to_string(points.cols()) +
-                     " columns; expected 2 (a front projection)");
+  if (points.cols() != 2 && points.cols() != 3)
+    throw ShapeError("wireframe_links: points has " + std::to_string(points.cols()) + " columns; expected 2 or 3");
   if (neighbours < 1) throw InvalidArgument("wireframe_links: neighbours (" + std::to_string(neighbours) + ") must be at least 1");
   if (!(max_ratio > 0.0)) throw InvalidArgument("wireframe_links: max_ratio must be positive");
   std::vector<int> valid;

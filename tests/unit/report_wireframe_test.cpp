@@ -37,6 +37,14 @@ TEST(Wireframe, LinksAreSortedUniqueAndLeaveNoMarkerAlone) {
   EXPECT_LE(links.size(), 60u * 3u);
 }
 
+TEST(Wireframe, DepthKeepsMarkersThatOverlapInFrontApart) {
+  // Two rows of markers 10 mm apart, and one 100 mm behind the first: in 3D its nearest marker
+  // is still the first, but no other link reaches it.
+  MatrixXd points(5, 3);
+  points << 0, 0, 0, 10, 0, 0, 0, 10, 0, 10, 10, 0, 0, 0, -100;
+  EXPECT_EQ(wireframe_links(points, 2), (Links{{0, 1}, {0, 2}, {0, 4}, {1, 3}, {2, 3}}));
+}
+
 TEST(Wireframe, MarkersWithAGapGetNoLink) {
   MatrixXd points(4, 2);
   points << 0, 0, 1, 0, NAN, 0, 0, 1;
@@ -50,8 +58,8 @@ TEST(Wireframe, MarkersWithAGapGetNoLink) {
 }
 
 TEST(Wireframe, RefusesBadArguments) {
-  EXPECT_EQ(testing::error_of<ShapeError>([] { wireframe_links(MatrixXd::Zero(3, 3)); }),
-            "wireframe_links: points has 3 columns; expected 2 (a front projection)");
+  EXPECT_EQ(testing::error_of<ShapeError>([] { wireframe_links(MatrixXd::Zero(3, 4)); }),
+            "wireframe_links: points has 4 columns; expected 2 or 3");
   EXPECT_EQ(testing::error_of<InvalidArgument>([] { wireframe_links(MatrixXd::Zero(3, 2), 0); }),
             "wireframe_links: neighbours (0) must be at least 1");
   EXPECT_EQ(testing::error_of<ShapeError>([] { view_axes(MatrixXd::Zero(3, 4)); }),

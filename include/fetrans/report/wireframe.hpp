@@ -10,12 +10,13 @@
 
 namespace fetrans {
 
-/// Links between markers: each marker to its `neighbours` nearest others (by the front-view
-/// distance), made symmetric, without the links longer than `max_ratio` times the median
-/// nearest-neighbour distance (those cross the face: mouth corner to ear), except each marker's
-/// link to its nearest neighbour, so that no marker is left alone. Pairs (i, j) with i < j, in
-/// increasing order. Markers with a NaN coordinate get no link.
-/// @param points  #markers × 2, the front projection of a typical frame (e.g. the mean frame)
+/// Links between markers: each marker to its `neighbours` nearest others, made symmetric,
+/// without the links longer than `max_ratio` times the median nearest-neighbour distance (those
+/// cross the face: mouth corner to ear), except each marker's link to its nearest neighbour, so
+/// that no marker is left alone. Pairs (i, j) with i < j, in increasing order. Markers with a NaN
+/// coordinate get no link. In 3D, distances in 3D keep the skull markers, which the front view
+/// puts on the forehead, off the face's links.
+/// @param points  #markers × dims (2 or 3), a typical frame (e.g. the mean frame)
 std::vector<std::array<int, 2>> wireframe_links(const Eigen::Ref<const MatrixXd>& points,
                                                 int neighbours = 3, double max_ratio = 3.0);
 
