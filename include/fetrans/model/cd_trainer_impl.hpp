@@ -12,6 +12,7 @@
 
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/parallel.hpp"
+#include "fetrans/model/row_draws.hpp"
 
 namespace fetrans {
 
@@ -53,35 +54,11 @@ void for_each_chunk(Index count, int threads, Body&& body) {
 template <class Scalar>
 struct CdChunk {
   Matrix<Scalar> O, X, hat, h_pos, h_sample, o_neg, h_neg, delta;
-  std::vector<RandomStream> streams;
-  Eigen::ArrayXf radius, angle, noise;  // Box–Muller scratch of one row's history noise
+  RowDraws draws;  // row i: stream (seed, {kCdRow, epoch, batch, row}); draw 0 the history
+                   // noise, draw 1 the positive phase's hidden sample, draw s + 1 step s's
   IotrbmGradient<Scalar> grad;
   double squared_error = 0.0;
 };
-
-/// Adds σ·N(0, 1) noise to the first `cols` entries of row i of X, from `rng`. Box–Muller on
-/// pairs of 24-bit uniforms in float precision, vectorised: the history noise is M·No draws per
-/// frame, which scalar log/sin/cos would make the most expensive part of a step at small Nh,
-/// and float precision is ample for noise of σ = 0.1.
-template <class Scalar>
-void add_history_noise(Matrix<Scalar>& X, Index i, Index cols, double sigma, RandomStream& rng,
-                       CdChunk<Scalar>& ws) {
-  const Index pairs = (cols + 1) / 2;
-  ws.radius.resize(pairs);
-  ws.angle.resize(pairs);
-  for (Index k = 0; k < pairs; ++k) {
-    ws.radius(k) = (static_cast<float>(rng() >> 8) + 0.5f) * 0x1.0p-24f;
-    ws.angle(k) = (static_cast<float>(rng() >> 8) + 0.5f) * 0x1.0p-24f;
-  }
-  ws.radius = (-2.0f * ws.radius.log()).sqrt() * static_cast<float>(sigma);
-  ws.angle *= 6.2831853f;
-  // Float to float first (vectorised); converting inside the expression would not be.
-  const Index rest = cols - pairs;  // the cosines fill the first `pairs` entries, sines the rest
-  ws.noise.resize(cols);
-  ws.noise.head(pairs) = ws.radius * ws.angle.cos();
-  ws.noise.tail(rest) = ws.radius.head(rest) * ws.angle.head(rest).sin();
-  X.row(i).head(cols) += ws.noise.template cast<Scalar>().matrix().transpose();
-}
 
 /// One CD-k pass over `count` frames (MODEL.md section 2, steps 1-5), leaving the summed
 /// statistics in chunk.grad and Σ‖O − O⁻‖² in chunk.squared_error.
@@ -93,15 +70,14 @@ void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const Sequenc
   const Index no = model.output_dims(), nh = model.hidden_units();
   const Index noisy_cols = model.output_order() * no;
   gather_frames(data, frames, count, model.input_order(), model.output_order(), ws.O, ws.X);
-  ws.streams.clear();
-  const auto seed = static_cast<std::uint64_t>(params.seed);
+  ws.draws.set_seed(static_cast<std::uint64_t>(params.seed));
+  auto& keys = ws.draws.keys();
+  keys.resize(static_cast<std::size_t>(count));
   for (Index i = 0; i < count; ++i)
-    ws.streams.emplace_back(seed, std::initializer_list<std::uint64_t>{
-                                      kCdRow, epoch, batch, static_cast<std::uint64_t>(first_row + i)});
+    keys[static_cast<std::size_t>(i)] =
+        stream_id({kCdRow, epoch, batch, static_cast<std::uint64_t>(first_row + i)});
   // 1. Noise on the output history only; the same noisy X serves both phases.
-  if (params.history_noise > 0 && noisy_cols > 0)
-    for (Index i = 0; i < count; ++i)
-      add_history_noise(ws.X, i, noisy_cols, params.history_noise, ws.streams[i], ws);
+  if (params.history_noise > 0) ws.draws.add_normal(ws.X, noisy_cols, params.history_noise, 0);
   // 2. [Ĉ | D̂] = [c | d] + X Aᵀ.
   ws.hat.resize(count, no + nh);
   ws.hat.noalias() = ws.X * model.directed().transpose();
@@ -112,7 +88,7 @@ void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const Sequenc
   ws.h_pos = dhat;
   ws.h_pos.noalias() += ws.O * model.W();
   sigmoid_in_place(ws.h_pos);
-  sample_bernoulli(ws.h_pos, ws.streams.data(), ws.h_sample);
+  ws.draws.bernoulli(ws.h_pos, 1, ws.h_sample);
   // 4. k steps with the Gaussian mean as the reconstruction.
   for (int step = 1; step <= params.cd_steps; ++step) {
     ws.o_neg = chat;
@@ -120,7 +96,8 @@ void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const Sequenc
     ws.h_neg = dhat;
     ws.h_neg.noalias() += ws.o_neg * model.W();
     sigmoid_in_place(ws.h_neg);
-    if (step < params.cd_steps) sample_bernoulli(ws.h_neg, ws.streams.data(), ws.h_sample);
+    if (step < params.cd_steps)
+      ws.draws.bernoulli(ws.h_neg, static_cast<std::uint32_t>(step + 1), ws.h_sample);
   }
   // 5. Sums of the statistics (divided by the batch size by the caller).
   ws.delta.resize(count, no + nh);
@@ -341,10 +318,7 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
   // 100), never on the thread count.
   const Index n_chunks = (batch_rows + 49) / 50;
   std::vector<detail::CdChunk<Scalar>> chunks(static_cast<std::size_t>(n_chunks));
-  for (auto& ws : chunks) {
-    ws.grad = IotrbmGradient<Scalar>::zeros(no, nh, dx);
-    ws.streams.reserve(static_cast<std::size_t>((batch_rows + n_chunks - 1) / n_chunks));
-  }
+  for (auto& ws : chunks) ws.grad = IotrbmGradient<Scalar>::zeros(no, nh, dx);
   IotrbmGradient<Scalar> total = velocity;
   // Row-wise step sizes of A = [C P; D Q]: the first No rows are C and P.
   Vector<Scalar> rate_a(no + nh);

@@ -17,8 +17,9 @@
 /// frames exist: the caller supplies an initial block, e.g. the LR baseline's prediction of the
 /// first frames from the input (the transfer pipeline does this).
 ///
-/// Random numbers: frame t of run r of sequence n draws from RandomStream(seed, {tag, n, r, t}):
-/// No normals for the initial noise, then Nh uniforms per sampled Gibbs step. Results do not
+/// Random numbers: frame t of run r of sequence n draws from the stream (seed, {tag, n, r, t})
+/// of row_draws.hpp: No normals for the initial noise (draw 0), then Nh uniforms per sampled
+/// Gibbs step s (draw s). Results do not
 /// depend on how sequences are batched, up to the rounding of differently sized products.
 
 #include <cstdint>
@@ -27,6 +28,7 @@
 #include "fetrans/core/params.hpp"
 #include "fetrans/core/random.hpp"
 #include "fetrans/model/iotrbm.hpp"
+#include "fetrans/model/row_draws.hpp"
 #include "fetrans/model/sequences.hpp"
 
 namespace fetrans {
@@ -53,10 +55,12 @@ struct GeneratorParams {
 };
 
 namespace detail {
-/// Scratch matrices of one generation step, kept between frames.
+/// Scratch of one generation step, kept between frames. draws: row i's stream is
+/// (seed, {21, n, r, t}); draw 0 the initial noise, draw s the hidden sample of Gibbs step s.
 template <class Scalar>
 struct GenerationWorkspace {
   Matrix<Scalar> hat, v, p, h;
+  RowDraws draws;
 };
 }  // namespace detail
 
@@ -120,7 +124,6 @@ class GeneratorStream {
   Matrix<Scalar> recent_inputs_;
   std::vector<Matrix<Scalar>> recent_outputs_;  // one per run
   Matrix<Scalar> X_, out_;
-  std::vector<RandomStream> streams_;
   detail::GenerationWorkspace<Scalar> ws_;
 };
 

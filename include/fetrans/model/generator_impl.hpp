@@ -17,13 +17,12 @@ inline constexpr std::uint64_t kGeneratorStream = 21;
 inline int effective_runs(const GeneratorParams& p) { return p.deterministic ? 1 : p.runs; }
 
 /// One frame for B chains at once (the loop in generator.hpp's file comment).
-/// @param X        B × history_dims(): the chains' history rows (o_{t-1} in the first No columns)
-/// @param streams  B streams, row i's
-/// @param out      resized to B × No: o_t per chain
+/// @param X    B × history_dims(): the chains' history rows (o_{t-1} in the first No columns)
+/// @param out  resized to B × No: o_t per chain
+/// ws.draws holds the B rows' keys and the seed.
 template <class Scalar>
 void generate_frames(const Iotrbm<Scalar>& model, const GeneratorParams& params,
-                     const Matrix<Scalar>& X, std::vector<RandomStream>& streams,
-                     Matrix<Scalar>& out, GenerationWorkspace<Scalar>& ws) {
+                     const Matrix<Scalar>& X, Matrix<Scalar>& out, GenerationWorkspace<Scalar>& ws) {
   const Index no = model.output_dims(), nh = model.hidden_units(), rows = X.rows();
   ws.hat.resize(rows, no + nh);
   ws.hat.noalias() = X * model.directed().transpose();
@@ -35,9 +34,7 @@ void generate_frames(const Iotrbm<Scalar>& model, const GeneratorParams& params,
   else
     ws.v = chat;  // no o_{t-1} in a model without output history
   if (!params.deterministic && params.init_noise > 0)
-    for (Index i = 0; i < rows; ++i)
-      for (Index j = 0; j < no; ++j)
-        ws.v(i, j) += static_cast<Scalar>(params.init_noise * streams[static_cast<std::size_t>(i)].normal());
+    ws.draws.add_normal(ws.v, no, params.init_noise, 0);
   for (int step = 1; step <= params.gibbs_steps; ++step) {
     ws.p = dhat;
     ws.p.noalias() += ws.v * model.W();
@@ -47,7 +44,7 @@ void generate_frames(const Iotrbm<Scalar>& model, const GeneratorParams& params,
       ws.v = chat;
       ws.v.noalias() += ws.p * model.W().transpose();
     } else {
-      sample_bernoulli(ws.p, streams.data(), ws.h);
+      ws.draws.bernoulli(ws.p, static_cast<std::uint32_t>(step), ws.h);
       ws.v = chat;
       ws.v.noalias() += ws.h * model.W().transpose();
     }
@@ -110,26 +107,27 @@ std::vector<Matrix<Scalar>> Generator<Scalar>::generate(
   const Index longest = count > 0 ? inputs[static_cast<std::size_t>(order[0])].rows() : 0;
   const auto seed = static_cast<std::uint64_t>(params_.seed);
   Matrix<Scalar> X, out;
-  std::vector<RandomStream> streams;
   detail::GenerationWorkspace<Scalar> ws;
+  ws.draws.set_seed(seed);
+  auto& keys = ws.draws.keys();
   Index active = count;
   for (Index t = t0; t < longest; ++t) {
     while (active > 0 && inputs[static_cast<std::size_t>(order[static_cast<std::size_t>(active - 1)])].rows() <= t) --active;
     const Index rows = active * runs;
     X.resize(rows, model_.history_dims());
-    streams.clear();
+    keys.resize(static_cast<std::size_t>(rows));
     for (Index k = 0; k < active; ++k) {
       const Index n = order[static_cast<std::size_t>(k)];
       for (int r = 0; r < runs; ++r) {
         const Index i = k * runs + r;
         write_history_row(chains[static_cast<std::size_t>(i)], inputs[static_cast<std::size_t>(n)], t,
                           n_in, m_out, X.row(i));
-        streams.emplace_back(seed, std::initializer_list<std::uint64_t>{
-                                       detail::kGeneratorStream, static_cast<std::uint64_t>(n),
-                                       static_cast<std::uint64_t>(r), static_cast<std::uint64_t>(t)});
+        keys[static_cast<std::size_t>(i)] =
+            stream_id({detail::kGeneratorStream, static_cast<std::uint64_t>(n),
+                       static_cast<std::uint64_t>(r), static_cast<std::uint64_t>(t)});
       }
     }
-    detail::generate_frames(model_, params_, X, streams, out, ws);
+    detail::generate_frames(model_, params_, X, out, ws);
     for (Index i = 0; i < rows; ++i) chains[static_cast<std::size_t>(i)].row(t) = out.row(i);
   }
   std::vector<Matrix<Scalar>> result(static_cast<std::size_t>(count));
@@ -200,16 +198,17 @@ RowVector<Scalar> GeneratorStream<Scalar>::step(const Eigen::MatrixBase<Derived>
     for (auto& m : recent_outputs_) m.row(last) = result;
   } else {
     X_.resize(runs, model_.history_dims());
-    streams_.clear();
-    const auto seed = static_cast<std::uint64_t>(params_.seed);
+    ws_.draws.set_seed(static_cast<std::uint64_t>(params_.seed));
+    auto& keys = ws_.draws.keys();
+    keys.resize(static_cast<std::size_t>(runs));
     for (int r = 0; r < runs; ++r) {
       write_history_row(recent_outputs_[static_cast<std::size_t>(r)], recent_inputs_, last,
                         model_.input_order(), model_.output_order(), X_.row(r));
-      streams_.emplace_back(seed, std::initializer_list<std::uint64_t>{
-                                      detail::kGeneratorStream, sequence_id_,
-                                      static_cast<std::uint64_t>(r), static_cast<std::uint64_t>(t_)});
+      keys[static_cast<std::size_t>(r)] =
+          stream_id({detail::kGeneratorStream, sequence_id_, static_cast<std::uint64_t>(r),
+                     static_cast<std::uint64_t>(t_)});
     }
-    detail::generate_frames(model_, params_, X_, streams_, out_, ws_);
+    detail::generate_frames(model_, params_, X_, out_, ws_);
     for (int r = 0; r < runs; ++r) recent_outputs_[static_cast<std::size_t>(r)].row(last) = out_.row(r);
     // Sum the runs in the order Generator::generate does.
     result = out_.row(0);

@@ -176,11 +176,6 @@ class Iotrbm {
   VectorS b_;
 };
 
-/// Samples H(i, j) ~ Bernoulli(Pr(i, j)), row i from streams[i] (one 32-bit draw per unit, in
-/// column order). @param Pr  #rows × Nh   @param H  resized to #rows × Nh
-template <class Scalar>
-void sample_bernoulli(const Matrix<Scalar>& Pr, RandomStream* streams, Matrix<Scalar>& H);
-
 }  // namespace fetrans
 
 #include "fetrans/model/iotrbm_impl.hpp"

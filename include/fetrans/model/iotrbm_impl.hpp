@@ -323,18 +323,4 @@ Iotrbm<Scalar> Iotrbm<Scalar>::from_json(const nlohmann::json& j) {
   return model;
 }
 
-template <class Scalar>
-void sample_bernoulli(const Matrix<Scalar>& Pr, RandomStream* streams, Matrix<Scalar>& H) {
-  H.resize(Pr.rows(), Pr.cols());
-  for (Index i = 0; i < Pr.rows(); ++i) {
-    RandomStream& rng = streams[i];
-    // One 32-bit draw per unit: u = (k + ½)/2³² is uniform on (0, 1) to 2⁻³², plenty for a
-    // Bernoulli threshold, and half the cost of a 53-bit uniform.
-    for (Index j = 0; j < Pr.cols(); ++j)
-      H(i, j) = (static_cast<double>(rng()) + 0.5) * 0x1.0p-32 < static_cast<double>(Pr(i, j))
-                    ? Scalar(1)
-                    : Scalar(0);
-  }
-}
-
 }  // namespace fetrans
