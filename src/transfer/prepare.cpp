@@ -1,5 +1,8 @@
 #include "fetrans/transfer/prepare.hpp"
 
+#include <algorithm>
+#include <optional>
+
 #include "fetrans/core/errors.hpp"
 #include "fetrans/io/label_io.hpp"
 #include "fetrans/io/motion_io.hpp"
@@ -19,20 +22,16 @@ MotionClip load_take(const Corpus& corpus, const Take& take) {
 // emotional take's constant offset (its tonic expression).
 MatrixXd centred(const MatrixXd& X) { return X.rowwise() - X.colwise().mean(); }
 
-// The time map of one pair (for each neutral frame, its emotional frame); `how` says which
-// method made it and, for a fallback to DTW, why.
-VectorXd align(const Corpus& corpus, const Take& neutral_take, const Take& emotional_take,
-               const MotionClip& neutral, const MotionClip& emotional, const AlignParams& params,
-               std::string& how) {
-  if (params.method != AlignMethod::Dtw) {
-    std::string why_not;
-    if (neutral_take.label_file.empty() || emotional_take.label_file.empty()) {
-      why_not = "no label file for " + (neutral_take.label_file.empty() ? neutral_take.id : emotional_take.id);
-    } else {
+// align_time_map, with the reason to give when the tracks are missing.
+VectorXd time_map(const MotionClip& neutral, const MotionClip& emotional, const PhonemeTrack* neutral_phones,
+                  const PhonemeTrack* emotional_phones, const AlignParams& params, std::string why_not,
+                  std::string& how) {
+  if (params.method == AlignMethod::Dtw) {
+    how = "dtw";
+  } else {
+    if (neutral_phones && emotional_phones) {
       try {
-        VectorXd map = phoneme_time_map(read_phones(corpus.path_of(neutral_take.label_file)),
-                                        read_phones(corpus.path_of(emotional_take.label_file)),
-                                        neutral, emotional, params.warp);
+        VectorXd map = phoneme_time_map(*neutral_phones, *emotional_phones, neutral, emotional, params.warp);
         how = "labels";
         return map;
       } catch (const Error& e) {
@@ -40,17 +39,68 @@ VectorXd align(const Corpus& corpus, const Take& neutral_take, const Take& emoti
         why_not = e.what();
       }
     }
-    if (params.method == AlignMethod::Labels)
-      throw InvalidArgument(why_not + " (align: labels)");
+    if (params.method == AlignMethod::Labels) throw InvalidArgument(why_not + " (align: labels)");
     how = "dtw (" + why_not + ")";
-  } else {
-    how = "dtw";
   }
   const DtwResult path = dtw(centred(neutral.data), centred(emotional.data), params.dtw);
   return dtw_time_map(path, neutral.frames());
 }
 
+// The time map of one pair of corpus takes, through their label files where they have them.
+VectorXd align(const Corpus& corpus, const Take& neutral_take, const Take& emotional_take,
+               const MotionClip& neutral, const MotionClip& emotional, const AlignParams& params,
+               std::string& how) {
+  std::optional<PhonemeTrack> neutral_phones, emotional_phones;
+  std::string why_not;
+  if (params.method != AlignMethod::Dtw) {
+    if (neutral_take.label_file.empty() || emotional_take.label_file.empty()) {
+      why_not = "no label file for " + (neutral_take.label_file.empty() ? neutral_take.id : emotional_take.id);
+    } else {
+      try {
+        neutral_phones = read_phones(corpus.path_of(neutral_take.label_file));
+        emotional_phones = read_phones(corpus.path_of(emotional_take.label_file));
+      } catch (const Error& e) {
+        if (params.method == AlignMethod::Labels) throw;
+        why_not = e.what();
+        neutral_phones.reset();
+      }
+    }
+  }
+  return time_map(neutral, emotional, neutral_phones ? &*neutral_phones : nullptr,
+                  emotional_phones ? &*emotional_phones : nullptr, params, why_not, how);
+}
+
 }  // namespace
+
+VectorXd align_time_map(const MotionClip& neutral, const MotionClip& emotional, const PhonemeTrack* neutral_phones,
+                        const PhonemeTrack* emotional_phones, const AlignParams& params, std::string& how) {
+  validate(params);
+  return time_map(neutral, emotional, neutral_phones, emotional_phones, params, "no labels for both takes", how);
+}
+
+Corpus hold_out(const Corpus& corpus, const std::vector<std::string>& ids) {
+  const auto sentence_of = [](const Take& t) { return t.speaker + "_" + t.sentence_id; };
+  std::vector<std::string> sentences;
+  for (const auto& id : ids) {
+    bool found = false;
+    for (const auto& t : corpus.takes)
+      if (t.id == id || sentence_of(t) == id || t.id.rfind(id + "_", 0) == 0) {
+        sentences.push_back(sentence_of(t));
+        found = true;
+      }
+    if (!found)
+      throw InvalidArgument("hold-out: the corpus in '" + corpus.root + "' has no take '" + id +
+                            "', no take whose id starts with '" + id + "_' and no speaker_sentence '" + id + "'");
+  }
+  Corpus out = corpus;
+  out.takes.erase(std::remove_if(out.takes.begin(), out.takes.end(),
+                                 [&](const Take& t) {
+                                   return std::find(sentences.begin(), sentences.end(), sentence_of(t)) !=
+                                          sentences.end();
+                                 }),
+                  out.takes.end());
+  return out;
+}
 
 MarkerRoles marker_roles(const MarkerSet& marker_set) {
   MarkerRoles roles;

@@ -156,7 +156,7 @@ TEST(TransferPipeline, TrainSaveLoadTransfer) {
     EXPECT_TRUE(out.data.allFinite());
     // The loaded model transfers exactly like the trained one (same seed).
     EXPECT_EQ((model.transfer(take).data - out.data).norm(), 0.0) << kind;
-    const MotionClip with_head = loaded.transfer(take, {true, 1});
+    const MotionClip with_head = loaded.transfer(take, [] { TransferOptions o; o.keep_head_motion = true; return o; }());
     EXPECT_GT((with_head.data - out.data).norm(), 0.0);  // the head motion is back
   }
   MotionClip wrong = take.select({take.marker_names[0], take.marker_names[1], take.marker_names[2]});

@@ -13,5 +13,6 @@ void setup_transfer(CLI::App& app);
 void setup_evaluate(CLI::App& app);
 void setup_inspect(CLI::App& app);
 void setup_convert(CLI::App& app);
+void setup_report(CLI::App& app);
 
 }  // namespace fetrans::cli

@@ -1,6 +1,9 @@
 #include "common.hpp"
 
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
+#include <sstream>
 #include <filesystem>
 #include <iostream>
 
@@ -31,6 +34,70 @@ std::pair<std::string, std::string> CorpusOptions::emotions() const {
     throw InvalidArgument("--pair: expected two emotions such as neutral,happy, got '" + pair + "'");
   return {pair.substr(0, comma), pair.substr(comma + 1)};
 }
+
+PairTargets CorpusOptions::targets(const Corpus& corpus) const {
+  PairTargets out;
+  std::vector<std::string> parts;
+  std::stringstream in(pair);
+  for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
+  const bool malformed = parts.size() < 2 || pair.back() == ',' ||
+                         std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); });
+  if (malformed)
+    throw InvalidArgument("--pair: expected FROM,TO (e.g. neutral,happy), a list neutral,happy,sad or neutral,all, got '" +
+                          pair + "'");
+  out.from = parts.front();
+  if (parts.size() == 2 && parts[1] == "all") {
+    out.bank = out.all = true;
+    for (const auto& take : corpus.takes)
+      if (take.emotion != out.from && std::find(out.to.begin(), out.to.end(), take.emotion) == out.to.end())
+        out.to.push_back(take.emotion);
+    if (out.to.empty()) throw InvalidArgument("--pair: the corpus in '" + corpus.root + "' has no emotion but " + out.from);
+    return out;
+  }
+  out.to.assign(parts.begin() + 1, parts.end());
+  out.bank = out.to.size() > 1;
+  for (std::size_t i = 0; i < out.to.size(); ++i)
+    if (out.to[i] == out.from || std::count(out.to.begin(), out.to.end(), out.to[i]) > 1 || out.to[i] == "all")
+      throw InvalidArgument("--pair: '" + out.to[i] + "' " +
+                            (out.to[i] == "all" ? std::string("stands alone after FROM (FROM,all)")
+                                                : "is listed twice or is FROM") + " in '" + pair + "'");
+  return out;
+}
+
+namespace {
+bool json_document_printed = false;
+std::atomic<bool> interrupted{false};
+std::atomic<int> interrupt_signal{0};
+using Handler = void (*)(int);
+Handler previous_int = SIG_DFL, previous_term = SIG_DFL;
+
+extern "C" void on_interrupt(int signal) {
+  interrupt_signal = signal;
+  interrupted = true;
+}
+}  // namespace
+
+void print_json(const nlohmann::ordered_json& document) {
+  std::cout << document.dump() << "\n" << std::flush;
+  json_document_printed = true;
+}
+
+bool json_printed() { return json_document_printed; }
+
+InterruptGuard::InterruptGuard() {
+  interrupted = false;
+  interrupt_signal = 0;
+  previous_int = std::signal(SIGINT, on_interrupt);
+  previous_term = std::signal(SIGTERM, on_interrupt);
+}
+
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+}
+
+const std::atomic<bool>& InterruptGuard::flag() { return interrupted; }
+int InterruptGuard::signal_number() { return interrupt_signal; }
 
 void check_output_path(const std::string& path, bool force, const std::string& flag,
                        const std::vector<std::string>& inputs) {

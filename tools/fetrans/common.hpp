@@ -3,15 +3,25 @@
 // training progress lines.
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <iosfwd>
 #include <string>
 #include <utility>
 
+#include "fetrans/core/errors.hpp"
 #include "fetrans/io/corpus.hpp"
 #include "fetrans/model/cd_trainer.hpp"
 #include "fetrans/transfer/prepare.hpp"
 
 namespace fetrans::cli {
+
+/// The emotions of `--pair FROM,TO[,TO...]` or `--pair FROM,all` for a corpus.
+struct PairTargets {
+  std::string from;
+  std::vector<std::string> to;  ///< in the order given (for all: the corpus's order of first take)
+  bool bank = false;            ///< several targets or `all`: one model per emotion in a bank file
+  bool all = false;             ///< given as FROM,all
+};
 
 /// `--corpus DIR` and `--pair FROM,TO` (default neutral,happy) of train and evaluate.
 struct CorpusOptions {
@@ -23,6 +33,33 @@ struct CorpusOptions {
   Corpus load() const;
   /// FROM and TO; InvalidArgument naming --pair unless it is two comma-separated emotions.
   std::pair<std::string, std::string> emotions() const;
+  /// FROM and one or more targets; `all` is every other emotion of the corpus. InvalidArgument
+  /// naming --pair when it is not FROM,TO[,TO...] or a target repeats.
+  PairTargets targets(const Corpus& corpus) const;
+};
+
+/// Prints one JSON document on stdout (the only thing a --json command writes there) and
+/// remembers it, so that an error after it adds no second document.
+void print_json(const nlohmann::ordered_json& document);
+bool json_printed();
+
+/// Thrown when SIGINT or SIGTERM stopped the work: the process exits with 130.
+class Interrupted : public Error {
+ public:
+  using Error::Error;
+};
+
+/// While alive, SIGINT and SIGTERM set flag() instead of ending the process (the previous
+/// handlers come back on destruction). One at a time.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  static const std::atomic<bool>& flag();
+  /// The signal that set the flag (0 when none).
+  static int signal_number();
 };
 
 /// Refuses to write over an existing file unless `force`: InvalidArgument naming the flag and

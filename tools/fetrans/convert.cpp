@@ -12,17 +12,22 @@ void setup_convert(CLI::App& app) {
   struct State {
     std::string in, out;
     bool force = false;
+    bool json = false;
   };
   auto state = std::make_shared<State>();
   cmd->add_option("input", state->in, "Take to read")->required()->type_name("IN");
   cmd->add_option("output", state->out, "Take to write")->required()->type_name("OUT");
   cmd->add_flag("--force", state->force, "Overwrite OUT if it exists");
+  cmd->add_flag("--json", state->json, "Print a JSON summary on stdout");
   cmd->callback([state] {
     check_output_path(state->out, state->force, "OUT", {state->in});
     const MotionClip clip = read_motion(state->in);
     write_motion(state->out, clip);
     std::cerr << "fetrans convert: " << state->in << " -> " << state->out << " (" << clip.markers()
               << " markers, " << clip.frames() << " frames)\n";
+    if (state->json)
+      print_json({{"input", state->in}, {"output", state->out}, {"markers", clip.markers()},
+                  {"frames", clip.frames()}, {"fps", clip.fps}, {"gap_cells", clip.gap_count()}});
   });
 }
 

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "common.hpp"
 #include "fetrans/core/parallel.hpp"
 #include "fetrans/core/version.hpp"
 
@@ -20,7 +21,7 @@ void setup_info(CLI::App& app) {
     info["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." +
                     std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
     if (*json) {
-      std::cout << info.dump() << "\n";
+      print_json(info);
       return;
     }
     std::cout << "fetrans " << version() << "\n"

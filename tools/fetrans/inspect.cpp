@@ -6,7 +6,8 @@
 #include "fetrans/io/atomic_file.hpp"
 #include "fetrans/io/corpus.hpp"
 #include "fetrans/io/motion_io.hpp"
-#include "fetrans/transfer/transfer_model.hpp"
+#include "common.hpp"
+#include "fetrans/transfer/model_bank.hpp"
 
 namespace fetrans::cli {
 
@@ -14,12 +15,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::ordered_json describe_model(const std::string& path) {
-  const TransferModel model = TransferModel::load(path);
+nlohmann::ordered_json describe_model(const TransferModel& model) {
   const auto full = model.model().to_json();
   nlohmann::ordered_json j;
   j["kind"] = "model";
-  j["file"] = path;
   j["pair"] = {model.from(), model.to()};
   j["model"] = model.model().kind();
   j["params"] = full.contains("params") ? full["params"] : nlohmann::ordered_json::object();
@@ -28,6 +27,24 @@ nlohmann::ordered_json describe_model(const std::string& path) {
   j["input_features"] = model.input_side().pca().n_components();
   j["output_features"] = model.output_side().pca().n_components();
   j["metadata"] = model.metadata();
+  return j;
+}
+
+// A model file (kind "model") or a model bank (kind "model_bank", with each model described).
+nlohmann::ordered_json describe_model_file(const std::string& path) {
+  const ModelBank bank = ModelBank::load(path);
+  nlohmann::ordered_json j;
+  if (bank.read_from_model_file()) {
+    j = describe_model(bank.models().front());
+  } else {
+    j["kind"] = "model_bank";
+    j["from"] = bank.from();
+    j["emotions"] = bank.emotions();
+    j["models"] = nlohmann::ordered_json::array();
+    for (const auto& model : bank.models()) j["models"].push_back(describe_model(model));
+    j["metadata"] = bank.metadata();
+  }
+  j["file"] = path;
   j["bytes"] = fs::file_size(path);
   return j;
 }
@@ -88,10 +105,20 @@ void setup_inspect(CLI::App& app) {
       j = describe_corpus(*path);
     } else {
       const std::string ext = fs::path(*path).extension().string();
-      j = ext == ".json" ? describe_model(*path) : describe_take(*path);
+      j = ext == ".json" ? describe_model_file(*path) : describe_take(*path);
     }
-    if (*json) std::cout << j.dump() << "\n";
-    else print_text(j);
+    if (*json) {
+      print_json(j);
+    } else if (j["kind"] == "model_bank") {
+      std::cout << "model bank: " << j["file"].get<std::string>() << " (" << j["bytes"] << " bytes), "
+                << j["models"].size() << " models from " << j["from"].get<std::string>() << "\n";
+      for (const auto& model : j["models"]) {
+        std::cout << "\n[" << model["pair"][1].get<std::string>() << "]\n";
+        print_text(model);
+      }
+    } else {
+      print_text(j);
+    }
   });
 }
 

@@ -1,8 +1,12 @@
 // The fetrans command-line tool: parses the command line, runs one subcommand, and turns
-// errors into one line on stderr and an exit code (2 bad usage, 3 numerical failure, 1 other).
+// errors into one line on stderr and an exit code (2 bad usage, 3 numerical failure, 130
+// interrupted, 1 other). With --json, stdout always holds exactly one JSON document: the
+// command's summary, or {"error": {"message": ..., "exit_code": ...}} when it failed first.
+#include <cstring>
 #include <iostream>
 
 #include "commands.hpp"
+#include "common.hpp"
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/version.hpp"
 
@@ -17,6 +21,16 @@ int main(int argc, char** argv) {
   fetrans::cli::setup_evaluate(app);
   fetrans::cli::setup_inspect(app);
   fetrans::cli::setup_convert(app);
+  fetrans::cli::setup_report(app);
+
+  bool json = false;
+  for (int i = 1; i < argc; ++i) json = json || std::strcmp(argv[i], "--json") == 0;
+  const auto fail = [json](const std::string& message, int code) {
+    std::cerr << "fetrans: error: " << message << "\n";
+    if (json && !fetrans::cli::json_printed())
+      fetrans::cli::print_json({{"error", {{"message", message}, {"exit_code", code}}}});
+    return code;
+  };
 
   try {
     app.parse(argc, argv);
@@ -27,11 +41,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "fetrans: error: " << e.what() << "\n";
-    return 2;
+    return fail(e.what(), 2);
+  } catch (const fetrans::cli::Interrupted& e) {
+    return fail(e.what(), 130);
   } catch (const std::exception& e) {
-    std::cerr << "fetrans: error: " << e.what() << "\n";
-    return fetrans::exit_code(e);
+    return fail(e.what(), fetrans::exit_code(e));
   }
   return 0;
 }

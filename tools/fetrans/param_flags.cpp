@@ -67,24 +67,28 @@ std::vector<ParamEntry*> ParamFlags::find(const std::string& name) {
   return found;
 }
 
-void ParamFlags::apply() {
-  if (!config_path_.empty()) {
-    const auto config = read_json_file(config_path_);
-    if (!config.is_object())
-      throw InvalidArgument(config_path_ + ": expected a JSON object of parameters, got " +
-                            config.dump());
-    for (auto it = config.begin(); it != config.end(); ++it) {
-      const auto entries = find(it.key());
-      if (entries.empty())
-        throw InvalidArgument(config_path_ + ": unknown parameter '" + it.key() +
-                              "' for this command");
-      try {
-        for (ParamEntry* entry : entries) entry->set_json(*it);
-      } catch (const InvalidArgument& e) {
-        throw InvalidArgument(config_path_ + ": " + e.what());
-      }
+void ParamFlags::set_base(const nlohmann::json& values, const std::string& source) {
+  base_ = values;
+  base_source_ = source;
+}
+
+void ParamFlags::apply_object(const nlohmann::json& config, const std::string& source) {
+  if (!config.is_object())
+    throw InvalidArgument(source + ": expected a JSON object of parameters, got " + config.dump());
+  for (auto it = config.begin(); it != config.end(); ++it) {
+    const auto entries = find(it.key());
+    if (entries.empty()) throw InvalidArgument(source + ": unknown parameter '" + it.key() + "' for this command");
+    try {
+      for (ParamEntry* entry : entries) entry->set_json(*it);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument(source + ": " + e.what());
     }
   }
+}
+
+void ParamFlags::apply() {
+  if (!base_source_.empty()) apply_object(base_, base_source_);
+  if (!config_path_.empty()) apply_object(read_json_file(config_path_), config_path_);
   for (const auto& [name, text] : given_) {
     try {
       for (ParamEntry* entry : find(name)) entry->set_text(text);

@@ -26,10 +26,14 @@ class ParamFlags {
     for (auto& entry : param_entries(params)) add_entry(cmd, std::move(entry), group);
   }
 
+  /// Values to start from before the config file and the flags (a flat object of parameter
+  /// names, e.g. the effective configuration a checkpoint stored); `source` names it in errors.
+  void set_base(const nlohmann::json& values, const std::string& source);
+
   /// Adds `--config FILE.json` to `cmd`.
   void add_config_option(CLI::App* cmd);
 
-  /// After parsing: applies the config file (if one was given), then the flags. Throws
+  /// After parsing: applies the base values, the config file (if one was given), then the flags. Throws
   /// InvalidArgument naming the flag or the file and key; IoError / ParseError for the file.
   void apply();
 
@@ -43,10 +47,13 @@ class ParamFlags {
   void add_entry(CLI::App* cmd, ParamEntry entry, const std::string& group);
   /// Every entry called `name` (several when structs share the name).
   std::vector<ParamEntry*> find(const std::string& name);
+  void apply_object(const nlohmann::json& config, const std::string& source);
 
   std::vector<ParamEntry> entries_;
   std::vector<std::pair<std::string, std::string>> given_;  // (parameter, text) in flag order
   std::string config_path_;
+  nlohmann::json base_;
+  std::string base_source_;
 };
 
 /// Reads a JSON file; ParseError with the line on malformed JSON, IoError when unreadable.

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "common.hpp"
 #include "fetrans/synth/corpus_writer.hpp"
 #include "param_flags.hpp"
 
@@ -18,6 +19,7 @@ void setup_synth(CLI::App& app) {
     ParamFlags flags;
     std::string out;
     std::string preset = "default";
+    bool json = false;
   };
   auto state = std::make_shared<State>();
   cmd->add_option("--out", state->out, "Folder to write the corpus into (new, empty, or a corpus)")
@@ -29,6 +31,7 @@ void setup_synth(CLI::App& app) {
                   "below override it")
       ->check(CLI::IsMember(synth::synth_preset_names()))
       ->type_name("NAME");
+  cmd->add_flag("--json", state->json, "Print a JSON summary on stdout");
   state->flags.add(cmd, state->params, "Corpus");
   state->flags.add_config_option(cmd);
   cmd->callback([state] {
@@ -49,6 +52,9 @@ void setup_synth(CLI::App& app) {
     std::cerr << "fetrans synth: wrote " << corpus.takes.size() << " takes to " << state->out
               << " in " << seconds << " s; noise floor "
               << corpus.metadata["noise_floor_mm"].get<double>() << " mm RMS\n";
+    if (state->json)
+      print_json({{"folder", state->out}, {"takes", corpus.takes.size()}, {"seconds", seconds},
+                  {"noise_floor_mm", corpus.metadata["noise_floor_mm"]}, {"params", corpus.metadata["params"]}});
   });
 }
 

@@ -67,6 +67,22 @@ PreparedPairs prepare_pairs(const Corpus& corpus, const std::string& from, const
                             const PipelineParams& pipeline_params, const AlignParams& align_params,
                             const PrepareProgress& progress = {});
 
+/// The corpus without the held-out sentences, for training that leaves takes to test on. Each id
+/// is a take id ("spk0_sen000_neutral"), the start of take ids before an underscore
+/// ("spk0_sen000", as file names begin) or a pair id (speaker_sentence as in PreparedPairs);
+/// each removes every take (every emotion) of the speaker and sentence of the takes it matches.
+/// InvalidArgument naming the id when it matches no take.
+Corpus hold_out(const Corpus& corpus, const std::vector<std::string>& ids);
+
+/// For each frame of `neutral`, the (fractional) frame of `emotional` aligned to it, exactly as
+/// prepare_pairs() aligns a pair: the phoneme warp when both tracks are given and the method is
+/// not dtw, else DTW of each clip minus its mean pose. Both clips stabilised (the same
+/// reference). `how` receives "labels", "dtw" or "dtw (<why the labels were not used>)".
+/// With method labels, InvalidArgument when the tracks are missing or do not fit.
+/// @return  #neutral frames
+VectorXd align_time_map(const MotionClip& neutral, const MotionClip& emotional, const PhonemeTrack* neutral_phones,
+                        const PhonemeTrack* emotional_phones, const AlignParams& params, std::string& how);
+
 /// The stabilisation roles of a corpus's marker set: its stabilisation markers.
 MarkerRoles marker_roles(const MarkerSet& marker_set);
 
