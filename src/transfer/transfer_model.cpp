@@ -40,13 +40,13 @@ void verify_checksum(const nlohmann::json& document, const std::string& source) 
   const auto& given = document["checksum"];
   const std::string expected = content_checksum(document);
   if (!given.is_string() || given.get<std::string>() != expected)
-    throw InvalidArgument(source + ": checksum mismatch: edited by hand or corrupt (the file says " + given.dump() +
-                          ", its content hashes to \"" + expected + "\")");
+    throw ParseError(source, "checksum mismatch: edited by hand or corrupt (the file says " + given.dump() +
+                                 ", its content hashes to \"" + expected + "\")");
 }
 
 void require_checksum(const nlohmann::json& document, const std::string& source) {
   if (!document.is_object() || !document.contains("checksum"))
-    throw InvalidArgument(source + ": checksum missing: edited by hand or corrupt");
+    throw ParseError(source, "checksum missing: edited by hand or corrupt");
 }
 
 nlohmann::json read_model_document(const std::string& path) {

@@ -87,12 +87,11 @@ Trained train_one(const TrainState& s, const Corpus& corpus, const std::string& 
     hooks.cancel = &InterruptGuard::flag();
     hooks.resume_from = resume_from;
     hooks.checkpoint_every = s.checkpoint_every;
-    const nlohmann::json config = configuration(s);
-    hooks.checkpoint = [&](const TransferCheckpoint& state) {
+    hooks.checkpoint = [&trained, config = configuration(s), path = checkpoint_path(out)](const TransferCheckpoint& state) {
       TransferCheckpoint with_config = state;
       with_config.configuration = config;
-      with_config.save(checkpoint_path(out));
-      trained.checkpoint = checkpoint_path(out);
+      with_config.save(path);
+      trained.checkpoint = path;
       trained.checkpoint_epoch = state.trainer.epoch;
     };
   }

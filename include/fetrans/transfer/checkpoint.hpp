@@ -31,8 +31,8 @@ struct TransferCheckpoint {
   TrainingCheckpoint<double> trainer;
 
   nlohmann::ordered_json to_json() const;
-  /// InvalidArgument naming `source` for a wrong format, a newer version, a wrong checksum or a
-  /// malformed entry.
+  /// InvalidArgument naming `source` for a wrong format, a newer version or a malformed entry;
+  /// ParseError for a missing or wrong checksum.
   static TransferCheckpoint from_json(const nlohmann::json& j, const std::string& source = "checkpoint");
   /// Writes to_json() plus its checksum atomically: a kill during the write leaves the previous
   /// checkpoint intact.

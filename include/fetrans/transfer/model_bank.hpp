@@ -64,8 +64,8 @@ class ModelBank {
   /// Writes to_json() plus its checksum atomically (same bytes for the same bank).
   void save(const std::string& path) const;
   /// Reads a bank file or a plain model file (TransferModel::load's errors for the latter);
-  /// ParseError for malformed JSON, InvalidArgument naming the file for a wrong format, a newer
-  /// version, a missing or wrong checksum or inconsistent models.
+  /// ParseError for malformed JSON or a missing or wrong checksum, InvalidArgument naming the
+  /// file for a wrong format, a newer version or inconsistent models.
   static ModelBank load(const std::string& path);
 
  private:

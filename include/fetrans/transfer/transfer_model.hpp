@@ -46,11 +46,11 @@ struct HeadFixedTransfer {
 /// values, in any key order or spacing, keeps it valid).
 std::string content_checksum(const nlohmann::json& document);
 
-/// Throws InvalidArgument "<source>: checksum mismatch: edited by hand or corrupt (...)" unless
+/// Throws ParseError "<source>: checksum mismatch: edited by hand or corrupt (...)" unless
 /// `document`'s "checksum" field is content_checksum(document).
 void verify_checksum(const nlohmann::json& document, const std::string& source);
 
-/// Throws InvalidArgument "<source>: checksum missing: edited by hand or corrupt" when
+/// Throws ParseError "<source>: checksum missing: edited by hand or corrupt" when
 /// `document` has no "checksum" field (for files whose format version carries one).
 void require_checksum(const nlohmann::json& document, const std::string& source);
 
@@ -100,8 +100,8 @@ class TransferModel {
   /// Writes to_json() plus its checksum atomically; a save → load → save round trip gives the
   /// same bytes, and so does the same training (same data, parameters and seed) twice.
   void save(const std::string& path) const;
-  /// Reads a model file; ParseError for malformed JSON, InvalidArgument naming the file for a
-  /// wrong format, a newer format version, a missing or wrong checksum (version 2 files) or
+  /// Reads a model file; ParseError for malformed JSON and a missing or wrong checksum (version 2
+  /// files), InvalidArgument naming the file for a wrong format, a newer format version or
   /// inconsistent content.
   static TransferModel load(const std::string& path);
 
