@@ -2,27 +2,84 @@
 
 #include <algorithm>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 namespace fetrans {
 
-void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Index blocks,
-                  std::uint32_t draw, std::uint32_t* out) {
-  // The rounds of philox4x32_10 (core/random.hpp) on kLanes counters side by side, written so
-  // that the compiler vectorises the lane loops (32 × 32 → 64-bit multiplies).
-  constexpr int kLanes = 16;
-  constexpr std::uint32_t kMul0 = 0xD2511F53u, kMul1 = 0xCD9E8D57u;
-  constexpr std::uint32_t kWeyl0 = 0x9E3779B9u, kWeyl1 = 0xBB67AE85u;
-  alignas(64) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes];
+namespace {
+
+constexpr std::uint32_t kMul0 = 0xD2511F53u, kMul1 = 0xCD9E8D57u;
+constexpr std::uint32_t kWeyl0 = 0x9E3779B9u, kWeyl1 = 0xBB67AE85u;
+constexpr int kLanes = 8;
+
+/// The ten rounds of philox4x32_10 (core/random.hpp) on kLanes counters side by side:
+/// c0..c3[l] is counter l, replaced by its output block.
+void philox_lanes(std::uint32_t* c0, std::uint32_t* c1, std::uint32_t* c2, std::uint32_t* c3,
+                  std::uint64_t seed) {
+  std::uint32_t k0 = static_cast<std::uint32_t>(seed), k1 = static_cast<std::uint32_t>(seed >> 32);
+#if defined(__AVX2__)
+  // 32 × 32 → 64-bit products of the even and the odd lanes, recombined into their low and
+  // high halves.
+  __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c0));
+  __m256i x1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c1));
+  __m256i x2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c2));
+  __m256i x3 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c3));
+  const __m256i m0 = _mm256_set1_epi32(static_cast<int>(kMul0));
+  const __m256i m1 = _mm256_set1_epi32(static_cast<int>(kMul1));
+  auto mul = [](__m256i a, __m256i m, __m256i& lo, __m256i& hi) {
+    const __m256i even = _mm256_mul_epu32(a, m);
+    const __m256i odd = _mm256_mul_epu32(_mm256_srli_epi64(a, 32), m);
+    lo = _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xAA);
+    hi = _mm256_blend_epi32(_mm256_srli_epi64(even, 32), odd, 0xAA);
+  };
+  for (int round = 0; round < 10; ++round) {
+    __m256i lo0, hi0, lo1, hi1;
+    mul(x0, m0, lo0, hi0);
+    mul(x2, m1, lo1, hi1);
+    x0 = _mm256_xor_si256(_mm256_xor_si256(hi1, x1), _mm256_set1_epi32(static_cast<int>(k0)));
+    x1 = lo1;
+    x2 = _mm256_xor_si256(_mm256_xor_si256(hi0, x3), _mm256_set1_epi32(static_cast<int>(k1)));
+    x3 = lo0;
+    k0 += kWeyl0;
+    k1 += kWeyl1;
+  }
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c0), x0);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c1), x1);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c2), x2);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c3), x3);
+#else
+  for (int round = 0; round < 10; ++round) {
+    for (int l = 0; l < kLanes; ++l) {
+      const std::uint64_t p0 = std::uint64_t{kMul0} * c0[l];
+      const std::uint64_t p1 = std::uint64_t{kMul1} * c2[l];
+      c0[l] = static_cast<std::uint32_t>(p1 >> 32) ^ c1[l] ^ k0;
+      c1[l] = static_cast<std::uint32_t>(p1);
+      c2[l] = static_cast<std::uint32_t>(p0 >> 32) ^ c3[l] ^ k1;
+      c3[l] = static_cast<std::uint32_t>(p0);
+    }
+    k0 += kWeyl0;
+    k1 += kWeyl1;
+  }
+#endif
+}
+
+/// Rows [row_begin, rows) of philox_words, lane by lane over (row, block) pairs.
+void philox_words_lanes(std::uint64_t seed, const std::uint64_t* keys, Index row_begin,
+                        Index rows, Index blocks, std::uint32_t draw, std::uint32_t* out) {
+  alignas(32) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes];
   Index row[kLanes], block[kLanes];
-  const Index total = rows * blocks;
-  Index i = 0, b = 0;  // the (row, block) of the next lane: rows vary fastest
+  const Index total = (rows - row_begin) * blocks;
+  Index i = row_begin, b = 0;  // the (row, block) of the next lane: rows vary fastest
   for (Index first = 0; first < total; first += kLanes) {
     const int used = static_cast<int>(std::min<Index>(kLanes, total - first));
     for (int l = 0; l < kLanes; ++l) {
       if (l < used) {
         row[l] = i;
         block[l] = b;
-        if (++i == rows) i = 0, ++b;
-      } else {
+        if (++i == rows) i = row_begin, ++b;
+      } else {  // idle lanes repeat the first
         row[l] = row[0];
         block[l] = block[0];
       }
@@ -32,19 +89,7 @@ void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Ind
       c2[l] = static_cast<std::uint32_t>(key);
       c3[l] = static_cast<std::uint32_t>(key >> 32);
     }
-    std::uint32_t k0 = static_cast<std::uint32_t>(seed), k1 = static_cast<std::uint32_t>(seed >> 32);
-    for (int round = 0; round < 10; ++round) {
-      for (int l = 0; l < kLanes; ++l) {
-        const std::uint64_t p0 = std::uint64_t{kMul0} * c0[l];
-        const std::uint64_t p1 = std::uint64_t{kMul1} * c2[l];
-        c0[l] = static_cast<std::uint32_t>(p1 >> 32) ^ c1[l] ^ k0;
-        c1[l] = static_cast<std::uint32_t>(p1);
-        c2[l] = static_cast<std::uint32_t>(p0 >> 32) ^ c3[l] ^ k1;
-        c3[l] = static_cast<std::uint32_t>(p0);
-      }
-      k0 += kWeyl0;
-      k1 += kWeyl1;
-    }
+    philox_lanes(c0, c1, c2, c3, seed);
     for (int l = 0; l < used; ++l) {
       std::uint32_t* o = out + 4 * block[l] * rows + row[l];
       o[0] = c0[l];
@@ -53,6 +98,37 @@ void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Ind
       o[3 * rows] = c3[l];
     }
   }
+}
+
+}  // namespace
+
+void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Index blocks,
+                  std::uint32_t draw, std::uint32_t* out) {
+  // Whole groups of kLanes rows: one block of kLanes consecutive rows per call, so the counters
+  // are set and the words stored as whole vectors; the other rows lane by lane.
+  const Index grouped = rows / kLanes * kLanes;
+  alignas(32) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes], lo[kLanes], hi[kLanes];
+  for (Index i = 0; i < grouped; i += kLanes) {
+    for (int l = 0; l < kLanes; ++l) {
+      lo[l] = static_cast<std::uint32_t>(keys[i + l]);
+      hi[l] = static_cast<std::uint32_t>(keys[i + l] >> 32);
+    }
+    for (Index b = 0; b < blocks; ++b) {
+      for (int l = 0; l < kLanes; ++l) {
+        c0[l] = static_cast<std::uint32_t>(b);
+        c1[l] = draw;
+        c2[l] = lo[l];
+        c3[l] = hi[l];
+      }
+      philox_lanes(c0, c1, c2, c3, seed);
+      std::uint32_t* o = out + 4 * b * rows + i;
+      std::copy(c0, c0 + kLanes, o);
+      std::copy(c1, c1 + kLanes, o + rows);
+      std::copy(c2, c2 + kLanes, o + 2 * rows);
+      std::copy(c3, c3 + kLanes, o + 3 * rows);
+    }
+  }
+  if (grouped < rows) philox_words_lanes(seed, keys, grouped, rows, blocks, draw, out);
 }
 
 void RowDraws::fill(Index per_row, std::uint32_t draw) {

@@ -12,9 +12,10 @@
 ///   each of the k steps (Hs Wᵀ, O⁻ W)      4·No·Nh
 ///   statistics Δᵀ X and OᵀH⁺ − O⁻ᵀH⁻       2·Dx·(No + Nh) + 4·No·Nh
 ///   total                                  4·Dx·(No + Nh) + (6 + 4k)·No·Nh
-/// Paper shapes (No = Ns = 30, N = 4, M = 6, so Dx = 300), k = 1, Nh = 100: 186,000 FLOPs per
-/// frame; Nh = 3: 43,000. The element-wise work (sigmoids, Bernoulli draws, M·No Gaussian
-/// history-noise draws per frame) is O(Nh + M·No) per frame and dominates at small Nh.
+/// Paper shapes (No = Ns = 30, N = 4, M = 6, so Dx = 300), k = 1, Nh = 100: 156,000 + 30,000
+/// = 186,000 FLOPs per frame; Nh = 3: 39,600 + 900 = 40,500. The element-wise work (sigmoids,
+/// Bernoulli draws, M·No Gaussian history-noise draws per frame, gathering the history rows) is
+/// O(Nh + Dx) per frame and weighs most at small Nh.
 
 #include <atomic>
 #include <cstdint>
