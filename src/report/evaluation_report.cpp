@@ -88,7 +88,9 @@ void append_bar_chart(std::string& out, const EvalResult& result) {
   top = std::ceil(top / step) * step;
 
   const double left = 56, right = 16, upper = 16, bottom = 44, plot_height = 260;
-  const double bar = 14, gap = 18;
+  // Bars wide enough to read with few models, narrow enough to fit many.
+  const double bar = std::clamp(480.0 / static_cast<double>(groups * std::max<std::size_t>(models, 1)), 10.0, 32.0);
+  const double gap = 18;
   const double group_width = static_cast<double>(models) * bar + gap;
   const double width = left + right + static_cast<double>(groups) * group_width;
   const double height = upper + plot_height + bottom;
@@ -163,7 +165,7 @@ std::string evaluation_report_html(const EvalResult& result, const nlohmann::ord
   append_escaped(out, title);
   out += "</h1><p class=\"sub\">" + std::to_string(result.models.size()) + " models, " +
          std::to_string(result.splits.size()) + " splits, " + std::to_string(result.conditions.size() - 1) +
-         " noise conditions</p></header>\n<section><h2>Table I: RMS marker error (mm), clean test data</h2>";
+         (result.conditions.size() == 2 ? " noise condition" : " noise conditions") + "</p></header>\n<section><h2>Table I: RMS marker error (mm), clean test data</h2>";
   append_table_one(out, result);
   out += "</section>\n<section><h2>RMS marker error per split (mm)</h2>";
   append_bar_chart(out, result);
