@@ -5,6 +5,7 @@
 #include "common.hpp"
 #include "fetrans/eval/tables.hpp"
 #include "fetrans/io/atomic_file.hpp"
+#include "fetrans/report/evaluation_report.hpp"
 #include "model_options.hpp"
 
 namespace fetrans::cli {
@@ -19,7 +20,7 @@ void setup_evaluate(CLI::App& app) {
     SplitParams splits;
     EvalParams eval;
     std::string models = "lr,ar,mlp,iotrbm,copy_input,zero_velocity";
-    std::string out_json, out_csv, out_markdown;
+    std::string out_json, out_csv, out_markdown, out_report;
     bool force = false;
     bool json = false;
   };
@@ -31,6 +32,8 @@ void setup_evaluate(CLI::App& app) {
   cmd->add_option("--out", state->out_json, "Write every result as JSON")->type_name("FILE.json");
   cmd->add_option("--csv", state->out_csv, "Write one row per condition, model and split")->type_name("FILE.csv");
   cmd->add_option("--markdown", state->out_markdown, "Write the tables as Markdown")->type_name("FILE.md");
+  cmd->add_option("--report", state->out_report, "Write an HTML report: the tables, a bar chart, the configuration")
+      ->type_name("FILE.html");
   cmd->add_flag("--force", state->force, "Overwrite output files that exist");
   cmd->add_flag("--json", state->json, "Print the JSON results on stdout instead of the tables");
   state->options.flags.add(cmd, state->splits, "Splits");
@@ -40,7 +43,7 @@ void setup_evaluate(CLI::App& app) {
     state->options.apply();
     const auto [from, to] = state->corpus.emotions();
     for (const auto& [path, flag] : {std::pair{state->out_json, "--out"}, {state->out_csv, "--csv"},
-                                     {state->out_markdown, "--markdown"}})
+                                     {state->out_markdown, "--markdown"}, {state->out_report, "--report"}})
       if (!path.empty()) check_output_path(path, state->force, flag);
     const auto entries = model_entries(state->models, state->options.models);
     const Corpus corpus = state->corpus.load();
@@ -67,6 +70,11 @@ void setup_evaluate(CLI::App& app) {
     if (!state->out_json.empty()) write_file_atomically(state->out_json, j.dump(2) + "\n");
     if (!state->out_csv.empty()) write_file_atomically(state->out_csv, results_csv(result));
     if (!state->out_markdown.empty()) write_file_atomically(state->out_markdown, markdown);
+    if (!state->out_report.empty())
+      write_evaluation_report(state->out_report, result,
+                              {{"corpus", corpus.root}, {"pair", {from, to}}, {"pairs", prepared.pairs.size()},
+                               {"models", state->models}, {"parameters", j["parameters"]}},
+                              "fetrans evaluate: " + from + " -> " + to);
     std::cout << (state->json ? j.dump(2) + "\n" : markdown);
   });
 }
