@@ -3,12 +3,9 @@
 #include <cmath>
 
 #include "fetrans/core/errors.hpp"
-#include "fetrans/core/params.hpp"
 #include "fetrans/io/atomic_file.hpp"
-#include "fetrans/preprocess/dtw.hpp"
-#include "fetrans/preprocess/phoneme_warp.hpp"
-#include "fetrans/preprocess/resample.hpp"
 #include "fetrans/report/wireframe.hpp"
+#include "fetrans/transfer/truth.hpp"
 #include "html.hpp"
 
 namespace fetrans {
@@ -33,10 +30,6 @@ void check_like_input(const MotionClip& input, const MotionClip& clip, const std
       throw ShapeError("TransferReportData: marker " + std::to_string(m) + " of the " + name + " is '" +
                        clip.marker_names[m] + "'; the input's is '" + input.marker_names[m] + "'");
 }
-
-// Each clip minus its own mean pose, as prepare_pairs() aligns: DTW then matches movements
-// rather than the emotional take's constant offset.
-MatrixXd centred(const MatrixXd& X) { return X.rowwise() - X.colwise().mean(); }
 
 // The mean of each column over its finite values (NaN where a column has none).
 RowVectorXd finite_mean(const MatrixXd& X) {
@@ -93,66 +86,36 @@ double TransferReportData::overall_error() const {
   return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : std::numeric_limits<double>::quiet_NaN();
 }
 
-AlignParams training_alignment(const TransferModel& model) {
-  AlignParams align;
-  const auto found = model.metadata().find("parameters");
-  if (found == model.metadata().end() || !found->is_object()) return align;
-  for (auto& entry : param_entries(align)) {
-    const auto value = found->find(entry.name);
-    if (value != found->end()) entry.set_json(*value);
-  }
-  return align;
-}
-
 TransferReportData prepare_transfer_report(const TransferModel& model, const MotionClip& neutral_take,
                                            const std::optional<PhonemeTrack>& labels,
                                            const std::optional<MotionClip>& truth_take,
-                                           const std::optional<PhonemeTrack>& truth_labels, std::uint64_t seed) {
+                                           const std::optional<PhonemeTrack>& truth_labels,
+                                           const TransferOptions& options) {
+  HeadFixedTransfer transfer = model.transfer_head_fixed(neutral_take, options);
+  if (labels) check_track_fits(*labels, static_cast<double>(transfer.input.frames()) / transfer.input.fps,
+                               model.align_params().warp.label_tolerance);
   TransferReportData data;
   data.from = model.from();
   data.to = model.to();
-  data.input = model.input_side().prepare(neutral_take).stabilised;
-  data.input.source = neutral_take.source;
-  TransferOptions options;
-  options.seed = seed;
-  data.output = model.transfer(neutral_take, options);
-  const AlignParams align = training_alignment(model);
-  if (labels) check_track_fits(*labels, static_cast<double>(data.input.frames()) / data.input.fps,
-                               align.warp.label_tolerance);
-  data.labels = labels;
   data.title = "fetrans: " + model.from() + " → " + model.to() +
                (neutral_take.source.empty() ? std::string() : ", " + neutral_take.source);
   data.details["model"] = model.model().kind();
   data.details["input"] = neutral_take.source;
-  data.details["seed"] = seed;
+  data.details["seed"] = options.seed;
+  data.details["intensity"] = options.intensity;
   if (labels) data.details["labels"] = labels->source;
-
   if (truth_take) {
-    const MotionClip emotional = model.output_side().prepare(*truth_take).stabilised;
-    VectorXd time_map;
-    std::string how;
-    if (align.method != AlignMethod::Dtw && labels && truth_labels) {
-      try {
-        time_map = phoneme_time_map(*labels, *truth_labels, data.input, emotional, align.warp);
-        how = "labels";
-      } catch (const Error& e) {
-        if (align.method == AlignMethod::Labels) throw;
-        how = std::string("dtw (") + e.what() + ")";
-      }
-    } else if (align.method == AlignMethod::Labels) {
-      throw InvalidArgument("prepare_transfer_report: the model was trained with align: labels, so the truth (" +
-                            truth_take->source + ") needs both label tracks (the input's and its own)");
-    } else {
-      how = align.method == AlignMethod::Dtw ? "dtw" : "dtw (no labels for both takes)";
-    }
-    if (time_map.size() == 0)
-      time_map = dtw_time_map(dtw(centred(data.input.data), centred(emotional.data), align.dtw), data.input.frames());
-    data.truth = resample(emotional, time_map, data.input.fps);
-    data.truth->source = truth_take->source;
+    TruthComparison truth = compare_with_truth(model, transfer, *truth_take, labels ? &*labels : nullptr,
+                                               truth_labels ? &*truth_labels : nullptr);
     data.details["truth"] = truth_take->source;
-    data.details["truth alignment"] = how;
+    data.details["truth alignment"] = truth.alignment;
     if (truth_labels) data.details["truth labels"] = truth_labels->source;
+    data.truth = std::move(truth.truth);
   }
+  data.input = std::move(transfer.input);
+  data.input.source = neutral_take.source;
+  data.output = std::move(transfer.output);
+  data.labels = labels;
   return data;
 }
 

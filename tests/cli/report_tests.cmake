@@ -21,6 +21,11 @@ fetrans_cli_test(NAME report_never_overwrites_an_input REQUIRES "cli_corpus;cli_
                  EXIT 2 STDERR "--out: '.*/lr.json' is one of the inputs; refusing to overwrite it")
 fetrans_cli_test(NAME report_missing_model ARGS report --model /no/such/model.json --input x.c3d --out r.html
                  EXIT 1 STDERR "fetrans: error: .*/no/such/model.json")
+fetrans_cli_test(NAME report_intensity REQUIRES "cli_corpus;cli_lr_model"
+                 ARGS report --model ${S}/lr.json --input ${C}_neutral.c3d --intensity 0 --out report.html
+                 STDERR "wrote report.html")
+fetrans_cli_test(NAME report_refuses_head_motion ARGS report --model m.json --input x.c3d --keep-head-motion --out r.html
+                 EXIT 2 STDERR "fetrans: error: --keep-head-motion: the report shows the clips head-fixed")
 fetrans_cli_test(NAME report_needs_out ARGS report --model m.json --input x.c3d
                  EXIT 2 STDERR "fetrans: error: --out is required")
 fetrans_cli_test(NAME report_truth_labels_need_truth ARGS report --model m.json --input x.c3d --truth-labels x.TextGrid --out r.html

@@ -194,18 +194,5 @@ TEST(TransferReport, PreparedFromAModelWithTruthAlignedByLabels) {
   EXPECT_EQ(j["labels"].size(), neutral_labels.intervals.size());
 }
 
-TEST(TransferReport, TrainingAlignmentComesFromTheModelsParameters) {
-  const Corpus corpus = load_corpus(testing::fixture_path("synth/tiny").string());
-  PipelineParams pipeline;
-  pipeline.pca.n_components = 6;
-  const PreparedPairs prepared = prepare_pairs(corpus, "neutral", "happy", pipeline, AlignParams());
-  TransferModel model = TransferModel::train(prepared, "lr", ModelChoice(), "neutral", "happy");
-  EXPECT_EQ(training_alignment(model).method, AlignMethod::Auto);
-  model.metadata()["parameters"] = {{"align", "dtw"}, {"band", 0.25}, {"n_components", 6}};
-  const AlignParams align = training_alignment(model);
-  EXPECT_EQ(align.method, AlignMethod::Dtw);
-  EXPECT_DOUBLE_EQ(align.dtw.band, 0.25);
-}
-
 }  // namespace
 }  // namespace fetrans

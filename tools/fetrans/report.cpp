@@ -6,6 +6,7 @@
 #include "fetrans/io/label_io.hpp"
 #include "fetrans/io/motion_io.hpp"
 #include "fetrans/report/transfer_report.hpp"
+#include "param_flags.hpp"
 
 namespace fetrans::cli {
 
@@ -15,7 +16,8 @@ void setup_report(CLI::App& app) {
                 "and the true emotional take moving side by side, with the error over time");
   struct State {
     std::string model, input, labels, truth, truth_labels, out;
-    std::int64_t seed = 1;
+    TransferOptions options;
+    ParamFlags flags;
     bool force = false;
   };
   auto state = std::make_shared<State>();
@@ -29,10 +31,13 @@ void setup_report(CLI::App& app) {
       ->type_name("TAKE");
   cmd->add_option("--truth-labels", state->truth_labels, "The truth's phone labels, for the alignment")
       ->type_name("FILE");
-  cmd->add_option("--seed", state->seed, "Seed of a stochastic model's generation [default: 1]")->type_name("INT");
   cmd->add_option("--out", state->out, "The HTML file to write")->required()->type_name("FILE.html");
   cmd->add_flag("--force", state->force, "Overwrite the output if it exists (never an input)");
+  state->flags.add(cmd, state->options, "Transfer");
   cmd->callback([state] {
+    state->flags.apply();
+    if (state->options.keep_head_motion)
+      throw InvalidArgument("--keep-head-motion: the report shows the clips head-fixed, so that they can be compared");
     if (!state->truth_labels.empty() && state->truth.empty())
       throw InvalidArgument("--truth-labels: given without --truth");
     std::vector<std::string> inputs{state->model, state->input};
@@ -46,8 +51,7 @@ void setup_report(CLI::App& app) {
     if (!state->labels.empty()) labels = read_phones(state->labels);
     if (!state->truth.empty()) truth = read_motion(state->truth);
     if (!state->truth_labels.empty()) truth_labels = read_phones(state->truth_labels);
-    TransferReportData data = prepare_transfer_report(model, take, labels, truth, truth_labels,
-                                                      static_cast<std::uint64_t>(state->seed));
+    TransferReportData data = prepare_transfer_report(model, take, labels, truth, truth_labels, state->options);
     data.details["model file"] = state->model;
     write_transfer_report(state->out, data);
     std::cerr << "fetrans report: wrote " << state->out << " (" << data.input.frames() << " frames, "

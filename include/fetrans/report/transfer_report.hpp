@@ -5,7 +5,6 @@
 /// given, the true emotional take (front view, and side view for 3D), the per-frame RMS error
 /// curve with a cursor linked to the player, and the input's phones under it.
 
-#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -13,7 +12,6 @@
 #include "fetrans/core/types.hpp"
 #include "fetrans/io/labels.hpp"
 #include "fetrans/io/motion_clip.hpp"
-#include "fetrans/transfer/prepare.hpp"
 #include "fetrans/transfer/transfer_model.hpp"
 
 namespace fetrans {
@@ -37,22 +35,18 @@ struct TransferReportData {
   double overall_error() const;
 };
 
-/// The alignment the model was trained with (from its metadata's "parameters"; the defaults
-/// for what is not recorded there).
-AlignParams training_alignment(const TransferModel& model);
-
-/// Runs the transfer and assembles the report: the input stabilised by the model's input side,
-/// the model's head-fixed output (generated with `seed`), and the truth stabilised by the output
-/// side and time-aligned to the input as prepare_pairs() aligns training pairs (training_alignment():
-/// phoneme warp when both label tracks are given and the method allows it, else DTW of the
-/// centred markers), then resampled on the input's frames. Throws what transfer() and the
-/// stages throw, and InvalidArgument when the model was trained with `align: labels` and the
-/// truth comes without both label tracks.
+/// Runs the transfer and assembles the report: the input stabilised by the model's input side
+/// and the model's head-fixed output (TransferModel::transfer_head_fixed with `options`; its
+/// keep_head_motion is ignored), and the truth stabilised by the output side and time-aligned to
+/// the input exactly as training pairs are (compare_with_truth(): the phoneme warp when both
+/// label tracks are given and the model's alignment allows it, else DTW), resampled on the
+/// input's frames. Throws what the transfer and the alignment throw, and ParseError naming the
+/// labels when they run past the take.
 TransferReportData prepare_transfer_report(const TransferModel& model, const MotionClip& neutral_take,
                                            const std::optional<PhonemeTrack>& labels = std::nullopt,
                                            const std::optional<MotionClip>& truth_take = std::nullopt,
                                            const std::optional<PhonemeTrack>& truth_labels = std::nullopt,
-                                           std::uint64_t seed = 1);
+                                           const TransferOptions& options = TransferOptions());
 
 /// Per frame, the RMS over markers of the Euclidean distance between `a` and `b` (mm): the
 /// paper's metric (eval/metrics.hpp) one frame at a time. Markers that are gaps (NaN) in either
