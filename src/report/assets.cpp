@@ -72,8 +72,20 @@ const char* const kPlayerScript = R"JS(
     for (var i = 0; i < values.length; ++i) a[i] = values[i] === null ? NaN : values[i];
     return a;
   }
-  var clips = D.clips.map(function (c) { return { name: c.name, role: c.role, data: typed(c.data) }; });
-  D.clips = null;  // the parsed arrays are no longer needed
+  // origin[column] + quantum · k for each little-endian int16 k; −32768 is a gap.
+  function decode(v) {
+    var bytes = atob(v.data), n = bytes.length >> 1, cols = v.origin.length, q = v.quantum;
+    var out = new Float32Array(n);
+    for (var i = 0, c = 0; i < n; ++i) {
+      var k = bytes.charCodeAt(2 * i) | (bytes.charCodeAt(2 * i + 1) << 8);
+      if (k >= 32768) k -= 65536;
+      out[i] = k === -32768 ? NaN : v.origin[c] + q * k;
+      if (++c === cols) c = 0;
+    }
+    return out;
+  }
+  var clips = D.clips.map(function (c) { return { name: c.name, role: c.role, data: decode(c.values) }; });
+  D.clips = null;  // the encoded text is no longer needed
   var error = typed(D.error);
   var links = D.links, labels = D.labels;
   var input = clips[0];

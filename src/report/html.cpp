@@ -1,8 +1,13 @@
 #include "html.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <vector>
 
 namespace fetrans::report_detail {
 
@@ -95,6 +100,53 @@ void append_number_array(std::string& out, const double* values, std::size_t n, 
     out.append(buffer, static_cast<std::size_t>(length));
   }
   out += ']';
+}
+
+void append_int16_base64(std::string& out, const double* rows, std::size_t frames, std::size_t columns) {
+  std::vector<double> origin(columns, 0.0);
+  std::vector<std::size_t> count(columns, 0);
+  for (std::size_t t = 0; t < frames; ++t)
+    for (std::size_t c = 0; c < columns; ++c) {
+      const double x = rows[t * columns + c];
+      if (std::isfinite(x)) {
+        origin[c] += x;
+        ++count[c];
+      }
+    }
+  for (std::size_t c = 0; c < columns; ++c) origin[c] = count[c] > 0 ? origin[c] / static_cast<double>(count[c]) : 0.0;
+  double spread = 0.0;
+  for (std::size_t t = 0; t < frames; ++t)
+    for (std::size_t c = 0; c < columns; ++c) {
+      const double x = rows[t * columns + c];
+      if (std::isfinite(x)) spread = std::max(spread, std::abs(x - origin[c]));
+    }
+  const double quantum = std::max(0.01, spread / 32767.0);
+
+  out += "{\"encoding\":\"int16-base64\",\"quantum\":";
+  out += nlohmann::json(quantum).dump();
+  out += ",\"origin\":";
+  append_number_array(out, origin.data(), columns, 1, 6);
+  out += ",\"data\":\"";
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const std::size_t n = frames * columns;
+  std::vector<std::uint16_t> words(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = rows[i];
+    // |x − origin| ≤ spread ≤ 32767 q, so k is in range; −32768 is kept for the gaps.
+    const long k = std::isfinite(x) ? std::lround((x - origin[i % columns]) / quantum) : -32768;
+    words[i] = static_cast<std::uint16_t>(static_cast<std::int16_t>(std::clamp(k, -32768L, 32767L)));
+  }
+  auto byte_at = [&](std::size_t b) -> unsigned { return (words[b / 2] >> (8 * (b % 2))) & 0xffu; };
+  out.reserve(out.size() + (2 * n + 2) / 3 * 4 + 4);
+  const std::size_t bytes = 2 * n;
+  for (std::size_t b = 0; b < bytes; b += 3) {
+    const unsigned b0 = byte_at(b), b1 = b + 1 < bytes ? byte_at(b + 1) : 0, b2 = b + 2 < bytes ? byte_at(b + 2) : 0;
+    out += kAlphabet[b0 >> 2];
+    out += kAlphabet[((b0 & 3u) << 4) | (b1 >> 4)];
+    out += b + 1 < bytes ? kAlphabet[((b1 & 15u) << 2) | (b2 >> 6)] : '=';
+    out += b + 2 < bytes ? kAlphabet[b2 & 63u] : '=';
+  }
+  out += "\"}";
 }
 
 }  // namespace fetrans::report_detail

@@ -28,6 +28,14 @@ void append_json_script(std::string& out, std::string_view id, std::string_view 
 void append_number_array(std::string& out, const double* values, std::size_t n, std::ptrdiff_t stride = 1,
                          int decimals = 2);
 
+/// Appends `{"origin":[...],"quantum":q,"encoding":"int16-base64","data":"..."}` for a matrix
+/// read row by row (frame after frame): each value as the nearest origin[column] + q · k with k
+/// a little-endian int16, base64-encoded, and k = −32768 for NaN. The origin is each column's
+/// mean over its finite values, q the coarser of 0.01 and max |value − origin| / 32767, so a
+/// long take costs 2.7 bytes a value and decodes without JSON.parse.
+/// @param rows  #frames × #columns, row-major (e.g. MotionClip::data transposed)
+void append_int16_base64(std::string& out, const double* rows, std::size_t frames, std::size_t columns);
+
 /// The page's styles and scripts (assets.cpp).
 extern const char* const kPageCss;
 extern const char* const kErrorTrapScript;

@@ -54,10 +54,11 @@ void append_clip(std::string& out, const std::string& name, const std::string& r
   append_json_string(out, name);
   out += ",\"role\":";
   append_json_string(out, role);
-  out += ",\"data\":";
+  out += ",\"values\":";
   // Row-major (frame after frame), so that the page reads a frame as one contiguous slice.
   const MatrixXd rows = clip.data.transpose();
-  append_number_array(out, rows.data(), static_cast<std::size_t>(rows.size()));
+  report_detail::append_int16_base64(out, rows.data(), static_cast<std::size_t>(clip.frames()),
+                                     static_cast<std::size_t>(clip.data.cols()));
   out += '}';
 }
 

@@ -9,6 +9,7 @@ show coloured pixels (the markers). Exits 77 (a CTest skip) when no Chromium is 
 usage: check_report.py --kind transfer|evaluation [--no-browser] [--screenshot OUT.png] REPORT.html
 """
 import argparse
+import base64
 import json
 import os
 import re
@@ -34,6 +35,17 @@ def page_data(html):
     return json.loads(match.group(1))
 
 
+def clip_values(clip):
+    """A clip's values (None for gaps), decoded as the page decodes them."""
+    encoded = clip["values"]
+    if encoded["encoding"] != "int16-base64":
+        fail("unknown encoding " + encoded["encoding"])
+    raw = base64.b64decode(encoded["data"])
+    words = struct.unpack("<%dh" % (len(raw) // 2), raw)
+    origin, quantum, columns = encoded["origin"], encoded["quantum"], len(encoded["origin"])
+    return [None if k == -32768 else origin[i % columns] + quantum * k for i, k in enumerate(words)]
+
+
 def check_structure(html, kind):
     if "http" in html or "src=" in html or "<link" in html:
         fail("the page refers to something outside itself (http, src= or <link)")
@@ -43,8 +55,11 @@ def check_structure(html, kind):
         if len(data["clips"]) < 2:
             fail("expected the input and the output clips, got %d" % len(data["clips"]))
         for clip in data["clips"]:
-            if len(clip["data"]) != frames * markers * dims:
-                fail("clip %s has %d values, expected %d" % (clip["name"], len(clip["data"]), frames * markers * dims))
+            values = clip_values(clip)
+            if len(values) != frames * markers * dims:
+                fail("clip %s has %d values, expected %d" % (clip["name"], len(values), frames * markers * dims))
+            if len(clip["values"]["origin"]) != markers * dims:
+                fail("clip %s has %d origins, expected %d" % (clip["name"], len(clip["values"]["origin"]), markers * dims))
         if len(data["error"]) != frames:
             fail("the error curve has %d values, expected %d" % (len(data["error"]), frames))
         if not data["links"]:

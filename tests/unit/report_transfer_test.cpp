@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "fetrans/io/atomic_file.hpp"
 #include "fetrans/io/corpus.hpp"
@@ -29,6 +30,35 @@ nlohmann::json page_data(const std::string& html) {
   std::string json = html.substr(begin + open.size(), end - begin - open.size());
   // "<\/" is how JSON may spell "</"; nlohmann reads "\/" as "/".
   return nlohmann::json::parse(json);
+}
+
+// A clip's values as the page decodes them: origin[column] + quantum · k for each
+// little-endian int16 k of the base64 text, NaN for k = −32768.
+std::vector<double> clip_values(const nlohmann::json& clip) {
+  const auto& v = clip["values"];
+  EXPECT_EQ(v["encoding"], "int16-base64");
+  const std::string text = v["data"];
+  std::vector<unsigned char> bytes;
+  unsigned buffer = 0;
+  int bits = 0;
+  for (const char c : text) {
+    if (c == '=') break;
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    buffer = (buffer << 6) | static_cast<unsigned>(std::strchr(alphabet, c) - alphabet);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      bytes.push_back(static_cast<unsigned char>((buffer >> bits) & 0xffu));
+    }
+  }
+  const std::vector<double> origin = v["origin"];
+  const double quantum = v["quantum"];
+  std::vector<double> values;
+  for (std::size_t i = 0; i + 1 < bytes.size(); i += 2) {
+    const auto k = static_cast<std::int16_t>(static_cast<std::uint16_t>(bytes[i] | (bytes[i + 1] << 8)));
+    values.push_back(k == -32768 ? NAN : origin[(i / 2) % origin.size()] + quantum * k);
+  }
+  return values;
 }
 
 // 20 frames of 4 3D markers moving slowly; the output is the input moved by (3, 4, 0) mm.
@@ -85,10 +115,15 @@ TEST(TransferReport, PageCarriesEveryClipFrameByFrame) {
   EXPECT_EQ(j["clips"][0]["role"], "input");
   EXPECT_EQ(j["clips"][1]["name"], "generated happy");
   EXPECT_EQ(j["clips"][2]["role"], "truth");
-  for (const auto& clip : j["clips"]) EXPECT_EQ(clip["data"].size(), 20u * 4u * 3u);
-  // Row-major: frame 1, marker 0, y is column 1 of row 1; values are kept to 0.01 mm.
-  EXPECT_DOUBLE_EQ(j["clips"][0]["data"][12 + 1].get<double>(), 10.1);
-  EXPECT_DOUBLE_EQ(j["clips"][1]["data"][12 + 1].get<double>(), 14.1);
+  for (const auto& clip : j["clips"]) EXPECT_EQ(clip_values(clip).size(), 20u * 4u * 3u);
+  // Row-major: frame 1, marker 0, y is column 1 of row 1. The quantum here is 0.01 mm (the
+  // clips move less than 327 mm), so a value is off by at most 0.005 mm.
+  EXPECT_DOUBLE_EQ(j["clips"][0]["values"]["quantum"].get<double>(), 0.01);
+  EXPECT_NEAR(clip_values(j["clips"][0])[12 + 1], 10.1, 0.005);
+  EXPECT_NEAR(clip_values(j["clips"][1])[12 + 1], 14.1, 0.005);
+  const std::vector<double> input = clip_values(j["clips"][0]);
+  for (Index t = 0; t < 20; ++t)
+    for (Index c = 0; c < 12; ++c) EXPECT_NEAR(input[static_cast<std::size_t>(t * 12 + c)], data.input.data(t, c), 0.005);
   ASSERT_EQ(j["error"].size(), 20u);
   for (const auto& e : j["error"]) EXPECT_DOUBLE_EQ(e.get<double>(), 5.0);  // |(3, 4, 0)|
   EXPECT_DOUBLE_EQ(j["error_rms_mm"].get<double>(), 5.0);
@@ -132,8 +167,18 @@ TEST(TransferReport, GapsBecomeNull) {
   TransferReportData data = small_report();
   data.truth->data.block(3, 0, 1, 3).setConstant(NAN);
   const nlohmann::json j = page_data(transfer_report_html(data));
-  EXPECT_TRUE(j["clips"][2]["data"][3 * 12].is_null());
+  EXPECT_TRUE(std::isnan(clip_values(j["clips"][2])[3 * 12]));
   EXPECT_DOUBLE_EQ(j["error"][3].get<double>(), 5.0);  // the other three markers
+}
+
+TEST(TransferReport, AnOutputFarOffCoarsensItsQuantumInsteadOfClipping) {
+  TransferReportData data = small_report();
+  data.output.data(5, 4) = 1e5;  // a diverged model: 100 m away
+  const nlohmann::json j = page_data(transfer_report_html(data));
+  const double quantum = j["clips"][1]["values"]["quantum"];
+  EXPECT_GT(quantum, 1.0);  // about 95 m (the value minus its column's mean) over 32767 steps
+  EXPECT_NEAR(clip_values(j["clips"][1])[5 * 12 + 4], 1e5, quantum / 2);  // half a quantum of rounding
+  EXPECT_DOUBLE_EQ(j["clips"][0]["values"]["quantum"].get<double>(), 0.01);  // the others keep theirs
 }
 
 TEST(TransferReport, RefusesClipsThatDoNotMatchTheInput) {
@@ -190,7 +235,7 @@ TEST(TransferReport, PreparedFromAModelWithTruthAlignedByLabels) {
   EXPECT_EQ(by_dtw.truth->frames(), neutral.frames());
 
   const nlohmann::json j = page_data(transfer_report_html(data));
-  EXPECT_EQ(j["clips"][0]["data"].size(), static_cast<std::size_t>(neutral.data.size()));
+  EXPECT_EQ(clip_values(j["clips"][0]).size(), static_cast<std::size_t>(neutral.data.size()));
   EXPECT_EQ(j["labels"].size(), neutral_labels.intervals.size());
 }
 
