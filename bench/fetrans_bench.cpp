@@ -4,12 +4,18 @@
 /// `--repeats` timed runs after one untimed warm-up run, on one thread unless its name says
 /// otherwise. bench/run_bench.py runs this and the Python peers and computes ratios and targets.
 ///
-///     fetrans_bench [--repeats 5] [--workdir DIR] [--only gemm,cd,omp,gen,dtw,c3d]
+///     fetrans_bench [--repeats 5] [--workdir DIR] [--only gemm,cd,omp,gen,dtw,c3d] [--clock cpu]
+///
+/// --clock cpu times by the process's CPU time instead of the wall clock: on a machine whose
+/// cores other jobs share, it counts the time this process ran, not the time it waited (the
+/// one-thread figures only; a 2-thread figure's CPU time says nothing about its speed-up).
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <functional>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -32,8 +38,14 @@ using Clock = std::chrono::steady_clock;
 using Json = nlohmann::ordered_json;
 
 int g_repeats = 5;
+bool g_cpu_clock = false;
 
 double seconds_of(const std::function<void()>& fn) {
+  if (g_cpu_clock) {
+    const std::clock_t c0 = std::clock();
+    fn();
+    return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  }
   const auto t0 = Clock::now();
   fn();
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -260,9 +272,10 @@ int main(int argc, char** argv) {
     if (a == "--repeats") g_repeats = std::max(1, std::stoi(argv[i + 1]));
     else if (a == "--workdir") workdir = argv[i + 1];
     else if (a == "--only") only = argv[i + 1];
+    else if (a == "--clock") g_cpu_clock = std::string(argv[i + 1]) == "cpu";
     else {
       std::cerr << "fetrans_bench: unknown option " << a
-                << " (expected --repeats N, --workdir DIR, --only gemm,cd,omp,gen,dtw,c3d)\n";
+                << " (expected --repeats N, --workdir DIR, --only gemm,cd,omp,gen,dtw,c3d, --clock wall|cpu)\n";
       return 2;
     }
   }
@@ -293,7 +306,10 @@ int main(int argc, char** argv) {
       for (Json& f : bench_dtw()) emit(std::move(f));
     if (wanted(only, "c3d"))
       for (Json& f : bench_take(workdir)) emit(std::move(f));
-    std::cout << Json{{"program", "fetrans_bench"}, {"repeats", g_repeats}, {"figures", figures}}.dump(1)
+    std::cout << Json{{"program", "fetrans_bench"},
+                      {"repeats", g_repeats},
+                      {"clock", g_cpu_clock ? "cpu" : "wall"},
+                      {"figures", figures}}.dump(1)
               << "\n";
   } catch (const std::exception& e) {
     std::cerr << "fetrans_bench: " << e.what() << "\n";

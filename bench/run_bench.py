@@ -2,7 +2,11 @@
 bench/results/latest.json (the machine, the commit, every figure with its unit, peer, ratio and
 target) and bench/results/summary.md (the same as a Markdown table), and prints the summary.
 
-    python bench/run_bench.py --bench build/bench/bench/fetrans_bench [--repeats 5]
+    python bench/run_bench.py --bench build/bench/bench/fetrans_bench [--repeats 5] [--clock cpu]
+
+--clock cpu times fetrans_bench and the NumPy peer by their CPU time instead of the wall clock,
+for a machine whose cores other jobs share (the DTW and C3D peers keep the wall clock; the
+2-thread rows are then left out, as CPU time says nothing of a speed-up).
 
 Ratios are fetrans's speed over the peer's (> 1: fetrans is faster): value / peer for rates,
 peer / value for times. A peer that cannot be imported is reported as missing, not fatal.
@@ -240,7 +244,10 @@ def summary_markdown(info, rows, missing):
         "shared and loaded while these figures were taken** (other jobs on its cores), so they "
         "are noisy and the 2-thread figure especially so.",
         "",
-        f"Medians of {info['repeats']} runs after a warm-up, one thread unless said. Ratio: how "
+        f"Medians of {info['repeats']} runs after a warm-up, one thread unless said, timed by "
+        + ("the process's CPU time (fetrans and NumPy; the DTW and C3D peers by the wall clock). "
+           if info["clock"] == "cpu" else "the wall clock. ")
+        + "Ratio: how "
         "many times faster fetrans is than the peer (for GFLOP/s rows: the fraction of the "
         "one-thread GEMM peak).",
         "",
@@ -279,28 +286,35 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--bench", required=True, help="the fetrans_bench executable")
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--clock", default="wall", choices=["wall", "cpu"])
     args = ap.parse_args()
+    clock = ["--clock", args.clock]
 
-    info = {"machine": machine(), "repeats": args.repeats,
+    info = {"machine": machine(), "repeats": args.repeats, "clock": args.clock,
             "ratio_definition": "fetrans's speed over the peer's (> 1: fetrans faster); for "
                                 "GFLOP/s rows the fraction of the one-thread GEMM peak; for _t2 "
                                 "rows the speedup over one thread"}
     missing = []
     with tempfile.TemporaryDirectory(prefix="fetrans-bench-") as work:
-        ours, err = run_json([args.bench, "--repeats", str(args.repeats), "--workdir", work],
-                             label="fetrans_bench")
+        ours, err = run_json([args.bench, "--repeats", str(args.repeats), "--workdir", work,
+                              *clock], label="fetrans_bench")
         if ours is None:
             sys.exit(f"[bench] fetrans_bench failed: {err}")
         # Under load, OpenMP threads that spin while they wait (libgomp's default) steal the
         # cores they wait for: the 2-thread figure again with waiting threads that sleep.
-        passive, err = run_json([args.bench, "--repeats", str(args.repeats), "--only", "omp"],
-                                {"OMP_WAIT_POLICY": "passive"}, "fetrans_bench, OMP_WAIT_POLICY=passive")
+        passive = None
+        if args.clock == "cpu":
+            ours["figures"] = [f for f in ours["figures"] if f.get("threads", 1) == 1]
+        else:
+            passive, err = run_json([args.bench, "--repeats", str(args.repeats), "--only", "omp"],
+                                    {"OMP_WAIT_POLICY": "passive"},
+                                    "fetrans_bench, OMP_WAIT_POLICY=passive")
         if passive:
             for f in passive["figures"]:
                 f["name"] += "_passive"
                 ours["figures"].append(f)
         py = sys.executable
-        common = ["--batches", "100", "--repeats", str(args.repeats)]
+        common = ["--batches", "100", "--repeats", str(args.repeats), *clock]
         numpy64, err = run_json([py, str(PEERS / "numpy_iotrbm.py"), *common, "--hidden", "3",
                                  "100", "200", "--cd", "1", "10", "--gen-hidden", "100"],
                                 ONE_THREAD, "NumPy peer (float64)")

@@ -112,12 +112,15 @@ class Iotrbm:
         return O
 
 
+CLOCK = time.perf_counter
+
+
 def median_seconds(fn, repeats):
     times = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(CLOCK() - t0)
     return float(np.median(times))
 
 
@@ -135,7 +138,11 @@ def main():
     ap.add_argument("--gen-hidden", type=int, nargs="*", default=None,
                     help="hidden sizes whose generation is timed (default: all; none: skip)")
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--clock", default="wall", choices=["wall", "cpu"],
+                    help="cpu: time by the process's CPU time (on a machine shared with other jobs)")
     args = ap.parse_args()
+    global CLOCK
+    CLOCK = time.process_time if args.clock == "cpu" else time.perf_counter
 
     dtype = np.dtype(args.dtype)
     N, M, nd = 4, 6, args.dims

@@ -42,7 +42,7 @@ TEST(Gaps, LinearFillIsExactOnALine) {
   MotionClip clip = truth;
   clip.data.block(10, 0, 6, 3).setConstant(NAN);
   GapParams params;
-  params.interpolation = Interpolation::Linear;
+  params.interpolation = GapMethod::Linear;
   const GapReport report = fill_gaps(clip, params);
   ASSERT_EQ(report.filled.size(), 1u);
   EXPECT_TRUE(report.unfilled.empty());
@@ -56,7 +56,7 @@ TEST(Gaps, CubicFillFollowsCurvesBetterThanLinear) {
   linear.data.block(12, 3, 8, 3).setConstant(NAN);
   GapParams params;
   fill_gaps(cubic, params);
-  params.interpolation = Interpolation::Linear;
+  params.interpolation = GapMethod::Linear;
   fill_gaps(linear, params);
   const double cubic_error = (cubic.data - truth.data).cwiseAbs().maxCoeff();
   const double linear_error = (linear.data - truth.data).cwiseAbs().maxCoeff();
@@ -107,7 +107,7 @@ TEST(Gaps, ParamsAreDeclaredOnce) {
   GapParams p;
   EXPECT_EQ(params_to_json(p).dump(), R"({"max_gap":20,"gap_interpolation":"cubic"})");
   set_param(p, "gap_interpolation", "linear");
-  EXPECT_EQ(p.interpolation, Interpolation::Linear);
+  EXPECT_EQ(p.interpolation, GapMethod::Linear);
   p.max_gap = -1;
   MotionClip clip = two_markers();
   EXPECT_THROW(fill_gaps(clip, p), InvalidArgument);
