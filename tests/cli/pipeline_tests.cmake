@@ -13,7 +13,7 @@ fetrans_cli_test(NAME train_bad_flag_value ARGS train --epochs 0 EXIT 2
                  STDERR "fetrans: error: --epochs: CdParams: epochs \\(0\\) is below its minimum 1")
 fetrans_cli_test(NAME train_unknown_flag ARGS train --epoch 3 EXIT 2 STDERR "fetrans: error: .*--epoch")
 fetrans_cli_test(NAME train_bad_pair ARGS train --pair neutral EXIT 2
-                 STDERR "--pair: expected two emotions such as neutral,happy, got 'neutral'")
+                 STDERR "--pair: expected FROM,TO \\(e.g. neutral,happy\\), a list neutral,happy,sad or neutral,all, got 'neutral'")
 fetrans_cli_test(NAME train_missing_corpus ARGS train --corpus /no/such/corpus --out m.json EXIT 1
                  STDERR "fetrans: error: .*/no/such/corpus")
 # --help lists every parameter with its default and range.

@@ -35,7 +35,7 @@ std::pair<std::string, std::string> CorpusOptions::emotions() const {
   return {pair.substr(0, comma), pair.substr(comma + 1)};
 }
 
-PairTargets CorpusOptions::targets(const Corpus& corpus) const {
+PairTargets CorpusOptions::targets() const {
   PairTargets out;
   std::vector<std::string> parts;
   std::stringstream in(pair);
@@ -48,10 +48,6 @@ PairTargets CorpusOptions::targets(const Corpus& corpus) const {
   out.from = parts.front();
   if (parts.size() == 2 && parts[1] == "all") {
     out.bank = out.all = true;
-    for (const auto& take : corpus.takes)
-      if (take.emotion != out.from && std::find(out.to.begin(), out.to.end(), take.emotion) == out.to.end())
-        out.to.push_back(take.emotion);
-    if (out.to.empty()) throw InvalidArgument("--pair: the corpus in '" + corpus.root + "' has no emotion but " + out.from);
     return out;
   }
   out.to.assign(parts.begin() + 1, parts.end());
@@ -62,6 +58,16 @@ PairTargets CorpusOptions::targets(const Corpus& corpus) const {
                             (out.to[i] == "all" ? std::string("stands alone after FROM (FROM,all)")
                                                 : "is listed twice or is FROM") + " in '" + pair + "'");
   return out;
+}
+
+void CorpusOptions::resolve(PairTargets& targets, const Corpus& corpus) {
+  if (!targets.all) return;
+  targets.to.clear();
+  for (const auto& take : corpus.takes)
+    if (take.emotion != targets.from && std::find(targets.to.begin(), targets.to.end(), take.emotion) == targets.to.end())
+      targets.to.push_back(take.emotion);
+  if (targets.to.empty())
+    throw InvalidArgument("--pair: the corpus in '" + corpus.root + "' has no emotion but " + targets.from);
 }
 
 namespace {

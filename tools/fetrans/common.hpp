@@ -33,9 +33,11 @@ struct CorpusOptions {
   Corpus load() const;
   /// FROM and TO; InvalidArgument naming --pair unless it is two comma-separated emotions.
   std::pair<std::string, std::string> emotions() const;
-  /// FROM and one or more targets; `all` is every other emotion of the corpus. InvalidArgument
-  /// naming --pair when it is not FROM,TO[,TO...] or a target repeats.
-  PairTargets targets(const Corpus& corpus) const;
+  /// FROM and one or more targets (none yet for `all`: see resolve()). InvalidArgument naming
+  /// --pair when it is not FROM,TO[,TO...] or FROM,all, or a target repeats.
+  PairTargets targets() const;
+  /// For FROM,all: every other emotion of the corpus, in the order of their first take.
+  static void resolve(PairTargets& targets, const Corpus& corpus);
 };
 
 /// Prints one JSON document on stdout (the only thing a --json command writes there) and

@@ -165,14 +165,15 @@ void setup_train(CLI::App& app) {
     s.options.apply();
     if (s.checkpoint_every > 0 && s.kind != "iotrbm")
       throw InvalidArgument("--checkpoint-every: only an iotrbm trains by epochs, not --model " + s.kind);
-    const Corpus corpus = hold_out(s.corpus.load(), s.hold_out);
-    const PairTargets targets = s.corpus.targets(corpus);
+    PairTargets targets = s.corpus.targets();
     if (targets.bank && (s.checkpoint_every > 0 || resume_from))
       throw InvalidArgument("--checkpoint-every, --resume: one (from, to) pair at a time, not a bank");
     std::string target_name = targets.all ? "all" : targets.to.front();
     for (std::size_t i = 1; !targets.all && i < targets.to.size(); ++i) target_name += "+" + targets.to[i];
     const std::string out = s.out.empty() ? "fetrans-" + targets.from + "-" + target_name + "-" + s.kind + ".json" : s.out;
     check_output_path(out, s.force, "--out");
+    const Corpus corpus = hold_out(s.corpus.load(), s.hold_out);
+    CorpusOptions::resolve(targets, corpus);
     if (resume_from)
       std::cerr << "fetrans train: resuming " << s.resume << " after epoch " << resume_from->trainer.epoch << "\n";
 

@@ -1,0 +1,17 @@
+# A model file edited by hand is refused (exit 1, one line naming the file); the same content
+# rewritten by a JSON tool (other spacing) still loads.
+include("${CMAKE_CURRENT_LIST_DIR}/scenario_common.cmake")
+fetrans(EXIT 0 ARGS train --corpus ${CORPUS} --model lr --n-components 6 --out m.json)
+file(READ "${WORK_DIR}/m.json" text)
+string(REPLACE "\"pairs\":4" "\"pairs\":5" edited "${text}")
+if(edited STREQUAL text)
+  message(FATAL_ERROR "m.json has no \"pairs\":4 to edit")
+endif()
+file(WRITE "${WORK_DIR}/edited.json" "${edited}")
+fetrans(EXIT 1 ARGS inspect edited.json)
+if(NOT FETRANS_STDERR MATCHES "^fetrans: error: edited.json: checksum mismatch: edited by hand or corrupt [^\n]*\n$")
+  message(FATAL_ERROR "unexpected message:\n${FETRANS_STDERR}")
+endif()
+string(REPLACE "{\"" "{\n  \"" spaced "${text}")
+file(WRITE "${WORK_DIR}/spaced.json" "${spaced}")
+fetrans(EXIT 0 ARGS inspect spaced.json)
