@@ -246,7 +246,7 @@ void decode_frames(const Bytes& bytes, const Layout& L, MatrixXd& xyz, MatrixXf*
   }
 }
 
-C3dFile read(const std::string& path, const C3dReadOptions& options, bool keep_everything) {
+C3dFile read_points(const std::string& path, const C3dReadOptions& options, bool keep_everything) {
   validate(options);
   const io_detail::MappedFile data(path);
   Bytes bytes(path, data.data(), data.size());
@@ -278,6 +278,11 @@ C3dFile read(const std::string& path, const C3dReadOptions& options, bool keep_e
     case Processor::Mips: decode_frames<Processor::Mips>(bytes, L, clip.data, residuals, analog); break;
   }
   return file;
+}
+
+// Names in the messages come from the file: binary, so printed as ASCII.
+C3dFile read(const std::string& path, const C3dReadOptions& options, bool keep_everything) {
+  return text_detail::with_printable_errors([&] { return read_points(path, options, keep_everything); }, true);
 }
 
 double automatic_scale(const MotionClip& clip, const MatrixXf& residuals) {

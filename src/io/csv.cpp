@@ -138,7 +138,9 @@ Mapping markers_layout(const std::vector<std::string>& names, std::size_t frame_
 
 }  // namespace
 
-MotionClip parse_csv(const std::string& bytes, const std::string& source, const CsvReadOptions& options) {
+namespace {
+
+MotionClip parse_csv_text(const std::string& bytes, const std::string& source, const CsvReadOptions& options) {
   validate(options);
   const std::string text = text_detail::to_utf8(bytes, source);
   const auto lines = text_detail::split_lines(text);
@@ -239,6 +241,12 @@ MotionClip parse_csv(const std::string& bytes, const std::string& source, const 
     clip.fps = fps;
   }
   return clip;
+}
+
+}  // namespace
+
+MotionClip parse_csv(const std::string& bytes, const std::string& source, const CsvReadOptions& options) {
+  return text_detail::with_printable_errors([&] { return parse_csv_text(bytes, source, options); });
 }
 
 MotionClip read_csv(const std::string& path, const CsvReadOptions& options) {

@@ -77,7 +77,9 @@ LabFormat sniff_lab(const std::string& text) {
   return LabFormat::Transcript;
 }
 
-PhonemeTrack parse_lab(const std::string& bytes, const std::string& source) {
+namespace {
+
+PhonemeTrack parse_lab_text(const std::string& bytes, const std::string& source) {
   const std::string text = text_detail::to_utf8(bytes, source);
   const LabFormat format = sniff_lab(text);
   if (format == LabFormat::Transcript) {
@@ -145,6 +147,12 @@ PhonemeTrack parse_lab(const std::string& bytes, const std::string& source) {
     add(i, start, end, format == LabFormat::HtsFullContext ? hts_phone(label) : label);
   }
   return track;
+}
+
+}  // namespace
+
+PhonemeTrack parse_lab(const std::string& bytes, const std::string& source) {
+  return text_detail::with_printable_errors([&] { return parse_lab_text(bytes, source); });
 }
 
 PhonemeTrack read_lab(const std::string& path) { return parse_lab(read_file(path), path); }

@@ -70,6 +70,13 @@ void check_utf8(const std::string& text, const std::string& source) {
     const int extra = (c & 0xe0) == 0xc0 ? 1 : (c & 0xf0) == 0xe0 ? 2 : (c & 0xf8) == 0xf0 ? 3 : -1;
     bool ok = extra > 0;
     for (int k = 1; ok && k <= extra; ++k) ok = i + k < n && (s[i + k] & 0xc0) == 0x80;
+    // Well-formed sequences only (Unicode table 3-7): no overlong forms, no UTF-16 surrogates
+    // (ED A0..BF), nothing past U+10FFFF.
+    if (ok) {
+      const unsigned char next = s[i + 1];
+      ok = c >= 0xc2 && c <= 0xf4 && !(c == 0xe0 && next < 0xa0) && !(c == 0xed && next >= 0xa0) &&
+           !(c == 0xf0 && next < 0x90) && !(c == 0xf4 && next >= 0x90);
+    }
     if (!ok)
       throw ParseError(source, ParseError::Line{line},
                        "invalid UTF-8 (byte " + std::to_string(i) +
@@ -171,6 +178,25 @@ std::vector<std::string_view> split_fields(std::string_view line, char delimiter
     }
   }
   return fields;
+}
+
+ParseError printable(const ParseError& e, bool ascii_only) {
+  static const char* hex = "0123456789abcdef";
+  std::string detail;
+  detail.reserve(e.detail().size());
+  for (const char ch : e.detail()) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f || (ascii_only && c >= 0x80)) {
+      detail += "\\x";
+      detail += hex[c >> 4];
+      detail += hex[c & 15];
+    } else {
+      detail += ch;
+    }
+  }
+  if (e.line()) return ParseError(e.file(), ParseError::Line{*e.line()}, detail);
+  if (e.byte_offset()) return ParseError(e.file(), ParseError::ByteOffset{*e.byte_offset()}, detail);
+  return ParseError(e.file(), detail);
 }
 
 double millimetres_per_unit(std::string_view units) {

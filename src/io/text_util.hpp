@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fetrans/core/errors.hpp"
+
 namespace fetrans::text_detail {
 
 /// The text as UTF-8 without a byte order mark: UTF-8 (BOM optional) is checked and passed
@@ -38,6 +40,21 @@ void append_double(std::string& out, double value);
 /// Fields of one delimited line (no quoting: TRC, CSV of numbers, whitespace-separated .lab
 /// lines when delimiter is ' ', which also splits on tabs and collapses runs).
 std::vector<std::string_view> split_fields(std::string_view line, char delimiter);
+
+/// `e` with the file content its message quotes made printable: control characters (a NUL or a
+/// line break in a marker name would cut or split the one-line message) as \xNN, and with
+/// `ascii_only` (binary formats, whose names need not be UTF-8) every byte from 0x80 too.
+ParseError printable(const ParseError& e, bool ascii_only = false);
+
+/// read(), with a ParseError it throws passed through printable().
+template <class F>
+auto with_printable_errors(F&& read, bool ascii_only = false) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const ParseError& e) {
+    throw printable(e, ascii_only);
+  }
+}
 
 /// Millimetres per unit for a length unit as motion files spell it (mm, cm, m, in and their long
 /// forms, any case; empty means mm), or 0 when unknown.

@@ -145,7 +145,9 @@ std::int64_t expect_count(Tokens& tokens, const char* what, std::int64_t limit) 
 
 }  // namespace
 
-std::vector<LabelTier> parse_textgrid(const std::string& bytes, const std::string& source) {
+namespace {
+
+std::vector<LabelTier> parse_textgrid_text(const std::string& bytes, const std::string& source) {
   const std::string text = text_detail::to_utf8(bytes, source);
   if (text.rfind("ooBinaryFile", 0) == 0)
     throw ParseError(source, ParseError::Line{1},
@@ -227,6 +229,12 @@ std::vector<LabelTier> parse_textgrid(const std::string& bytes, const std::strin
     tiers.push_back(std::move(tier));
   }
   return tiers;
+}
+
+}  // namespace
+
+std::vector<LabelTier> parse_textgrid(const std::string& bytes, const std::string& source) {
+  return text_detail::with_printable_errors([&] { return parse_textgrid_text(bytes, source); });
 }
 
 std::vector<LabelTier> read_textgrid(const std::string& path) {

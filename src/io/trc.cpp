@@ -20,7 +20,9 @@ std::string at_column(std::size_t column) { return "column " + std::to_string(co
 
 }  // namespace
 
-MotionClip parse_trc(const std::string& bytes, const std::string& source) {
+namespace {
+
+MotionClip parse_trc_text(const std::string& bytes, const std::string& source) {
   const std::string text = text_detail::to_utf8(bytes, source);
   const auto lines = text_detail::split_lines(text);
   const auto fail = [&](std::size_t line_index, const std::string& what) {
@@ -110,6 +112,12 @@ MotionClip parse_trc(const std::string& bytes, const std::string& source) {
   if (t != frames)
     throw fail(lines.size() - 1, std::to_string(t) + " rows of data, but NumFrames is " + std::to_string(frames));
   return clip;
+}
+
+}  // namespace
+
+MotionClip parse_trc(const std::string& bytes, const std::string& source) {
+  return text_detail::with_printable_errors([&] { return parse_trc_text(bytes, source); });
 }
 
 MotionClip read_trc(const std::string& path) { return parse_trc(read_file(path), path); }

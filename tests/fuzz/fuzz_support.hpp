@@ -28,7 +28,10 @@ void run(F&& read) {
     read();
   } catch (const ParseError& e) {
     expect(!e.file().empty(), "a ParseError names its file");
-  } catch (const Error&) {
+    expect(e.detail().find_first_of(std::string("\n\r\0", 3)) == std::string::npos,
+           "a ParseError's message is one line without a NUL");
+  } catch (const Error& e) {
+    expect(std::string(e.what()).find('\n') == std::string::npos, "an error's message is one line");
   }
 }
 
@@ -52,13 +55,16 @@ inline void check_clip(const MotionClip& clip) {
     }
 }
 
+/// The overlap the label readers accept between neighbours (the rounding of printed times).
+constexpr double kTimeTolerance = 1e-7;
+
 /// Intervals are finite, in time order and do not go backwards.
 inline void check_intervals(const std::vector<LabelInterval>& intervals) {
   double previous_end = -INFINITY;
   for (const auto& i : intervals) {
     expect(std::isfinite(i.start) && std::isfinite(i.end), "finite label times");
-    expect(i.start <= i.end, "no backwards interval");
-    expect(i.start >= previous_end - 1e-9, "intervals in time order");
+    expect(i.start <= i.end + kTimeTolerance, "no backwards interval");
+    expect(!(i.start < previous_end - kTimeTolerance), "intervals in time order");
     previous_end = i.end;
   }
 }

@@ -33,6 +33,9 @@ struct Take {
   double max_ratio;  // forehead variance after / before stabilisation
 };
 
+// gtest prints a failing case's parameter with this (instead of a byte dump).
+void PrintTo(const Take& take, std::ostream* os) { *os << take.file; }
+
 class RealData : public ::testing::TestWithParam<Take> {};
 
 // The takes are animation-smooth (the noise estimated from second differences is ~1e-4 mm²), so
@@ -74,7 +77,12 @@ INSTANTIATE_TEST_SUITE_P(FacialMocap, RealData,
                          ::testing::Values(Take{"CheeksMoCap_60fps_cm.csv", 0.01},
                                            Take{"EyebrowsMoCap_60fps_cm.csv", 0.05},
                                            Take{"JawMoCap_60fps_cm.csv", 0.01},
-                                           Take{"NoseMoCap_60fps_cm.csv", 0.02}));
+                                           Take{"NoseMoCap_60fps_cm.csv", 0.02}),
+                         // "CheeksMoCap_60fps_cm.csv" -> FacialMocap/RealData.<test>/CheeksMoCap
+                         [](const ::testing::TestParamInfo<Take>& info) {
+                           const std::string file = info.param.file;
+                           return file.substr(0, file.find('_'));
+                         });
 
 }  // namespace
 }  // namespace fetrans
