@@ -23,7 +23,7 @@ if(FETRANS_BUILD_PYTHON)
   execute_process(COMMAND "${Python_EXECUTABLE}" -c
                   "import os, sys; print(';'.join(p + '/cmeel.prefix' for p in sys.path if os.path.isdir(p + '/cmeel.prefix')))"
                   OUTPUT_VARIABLE _fetrans_cmeel_prefixes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  list(APPEND CMAKE_PREFIX_PATH ${_fetrans_cmeel_prefixes})
+  list(APPEND CMAKE_SYSTEM_PREFIX_PATH ${_fetrans_cmeel_prefixes})
 endif()
 
 fetrans_require(Eigen3 libeigen3-dev cmeel-eigen 3.4 NO_MODULE)
