@@ -11,6 +11,10 @@ Example::
     neutral = fetrans.read_motion("corpus/spk0_sen000_neutral.c3d")   # data: #frames × #markers × 3
     fetrans.write_motion("happy.c3d", model.transfer(neutral))
     model.save("model.json")            # fetrans.load("model.json"); the CLI reads it too
+    fetrans.report(model, neutral, "preview.html")   # the HTML preview; shown inline in a notebook
+
+fetrans.ModelBank holds one model per target emotion (fetrans.load returns one for a bank file);
+Iotrbm, CdTrainer, Generator, Pca and Stabiliser are the pieces for a pipeline of your own.
 """
 
 from ._core import (
@@ -28,6 +32,7 @@ from ._core import (
     IoError,
     Iotrbm,
     IotrbmParams,
+    ModelBank,
     Motion,
     NumericalError,
     ParseError,
@@ -44,6 +49,7 @@ from ._core import (
     TrainingCheckpoint,
     TrainingResult,
     TransferModel,
+    TransferReport,
     apply_head_motion,
     available_threads,
     dtw,
@@ -55,6 +61,7 @@ from ._core import (
     random_splits,
     read_labels,
     read_motion,
+    report,
     rms_marker_error,
     synth,
     __version__,
@@ -77,6 +84,7 @@ __all__ = [
     "IoError",
     "Iotrbm",
     "IotrbmParams",
+    "ModelBank",
     "Motion",
     "NumericalError",
     "ParseError",
@@ -93,6 +101,7 @@ __all__ = [
     "TrainingCheckpoint",
     "TrainingResult",
     "TransferModel",
+    "TransferReport",
     "apply_head_motion",
     "available_threads",
     "dtw",
@@ -104,6 +113,7 @@ __all__ = [
     "random_splits",
     "read_labels",
     "read_motion",
+    "report",
     "result_rows",
     "rms_marker_error",
     "synth",

@@ -2,7 +2,12 @@
 #include <pybind11/pybind11.h>
 
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <string>
+
+namespace fetrans {
+class TransferModel;
+}
 
 namespace fetrans::python {
 
@@ -22,6 +27,17 @@ void bind_preprocess(py::module_& m);
 void bind_model(py::module_& m);
 /// TransferModel, load, evaluate.
 void bind_transfer(py::module_& m);
+/// TransferReport, report.
+void bind_report(py::module_& m);
+
+/// A fitted model picked from what a Python caller passed.
+struct SelectedModel {
+  std::shared_ptr<const TransferModel> model;
+  std::string file;  ///< the model file as given, when one was
+};
+/// `model`: a fitted TransferModel or a model file (str or os.PathLike). `emotion`, when not
+/// empty, must be the model's target emotion. Error when unfitted or unreadable.
+SelectedModel select_model(const py::object& model, const std::string& emotion);
 
 /// Any JSON value as plain Python data (dict, list, str, int, float, bool, None).
 py::object json_to_data(const nlohmann::ordered_json& value);

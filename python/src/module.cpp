@@ -10,4 +10,5 @@ PYBIND11_MODULE(_core, m) {
   fetrans::python::bind_preprocess(m);
   fetrans::python::bind_model(m);
   fetrans::python::bind_transfer(m);
+  fetrans::python::bind_report(m);
 }

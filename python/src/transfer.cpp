@@ -10,6 +10,8 @@
 #include "bindings.hpp"
 #include "fetrans/core/errors.hpp"
 #include "fetrans/eval/tables.hpp"
+#include "fetrans/report/evaluation_report.hpp"
+#include "fetrans/transfer/model_bank.hpp"
 #include "fetrans/transfer/transfer_model.hpp"
 #include "params.hpp"
 #include "progress.hpp"
@@ -152,7 +154,49 @@ class PyTransferModel {
   std::shared_ptr<const TransferModel> fitted_;  // shared by copies: it is never changed
 };
 
+MotionClip transfer_with(const TransferModel& model, const MotionClip& motion, bool keep_head_motion,
+                         std::int64_t seed, double intensity) {
+  TransferOptions options;
+  options.keep_head_motion = keep_head_motion;
+  options.seed = seed;
+  options.intensity = intensity;
+  validate(options);
+  const MotionClip take = motion;  // another thread may change the Motion meanwhile
+  py::gil_scoped_release release;
+  return model.transfer(take, options);
+}
+
+/// A bank file as a bank, a plain model file as a TransferModel.
+py::object load_any(const std::string& path) {
+  ModelBank bank;
+  {
+    py::gil_scoped_release release;
+    bank = ModelBank::load(path);
+  }
+  if (bank.read_from_model_file()) return py::cast(PyTransferModel::from_model(bank.models().front()));
+  return py::cast(std::move(bank));
+}
+
 }  // namespace
+
+SelectedModel select_model(const py::object& model, const std::string& emotion) {
+  SelectedModel out;
+  if (py::isinstance<PyTransferModel>(model)) {
+    out.model = model.cast<const PyTransferModel&>().fitted("report");
+    if (!emotion.empty() && emotion != out.model->to())
+      throw InvalidArgument("emotion: the model maps " + out.model->from() + " -> " + out.model->to() +
+                            ", not to " + emotion);
+    return out;
+  }
+  if (py::isinstance<ModelBank>(model)) {
+    out.model = std::make_shared<TransferModel>(model.cast<const ModelBank&>().select(emotion));
+    return out;
+  }
+  out.file = path_string(model);
+  py::gil_scoped_release release;
+  out.model = std::make_shared<TransferModel>(ModelBank::load(out.file).select(emotion));
+  return out;
+}
 
 void bind_transfer(py::module_& m) {
   py::class_<PyTransferModel>(m, "TransferModel",
@@ -188,18 +232,15 @@ void bind_transfer(py::module_& m) {
            "(an exception is re-raised).")
       .def(
           "transfer",
-          [](const PyTransferModel& s, const MotionClip& motion, bool keep_head_motion, std::uint64_t seed) {
-            const auto model = s.fitted("transfer");
-            TransferOptions options;
-            options.keep_head_motion = keep_head_motion;
-            options.seed = seed;
-            const MotionClip take = motion;  // another thread may change the Motion meanwhile
-            py::gil_scoped_release release;
-            return model->transfer(take, options);
+          [](const PyTransferModel& s, const MotionClip& motion, bool keep_head_motion, std::int64_t seed,
+             double intensity) {
+            return transfer_with(*s.fitted("transfer"), motion, keep_head_motion, seed, intensity);
           },
           py::arg("motion"), py::kw_only(), py::arg("keep_head_motion") = false, py::arg("seed") = 1,
+          py::arg("intensity") = 1.0,
           "The emotional version of a neutral Motion (#frames × #markers × dims, same markers as the "
-          "training takes): a Motion of the model's markers, in mm, at the take's fps.")
+          "training takes): a Motion of the model's markers, in mm, at the take's fps. intensity "
+          "scales the emotional change (0: the stabilised input, 1: the model's output, up to 2).")
       .def(
           "save",
           [](const PyTransferModel& s, const py::object& path) {
@@ -227,30 +268,101 @@ void bind_transfer(py::module_& m) {
             return s;
           }));
 
+  py::class_<ModelBank>(m, "ModelBank",
+                        "Transfer models from one emotion to several others, one per target emotion, kept "
+                        "as one file (fetrans train --pair neutral,all writes one).")
+      .def(py::init([](const std::vector<PyTransferModel>& models) {
+             ModelBank bank;
+             for (const auto& model : models) bank.add(*model.fitted("ModelBank"));
+             return bank;
+           }),
+           py::arg("models") = std::vector<PyTransferModel>(),
+           "A bank of fitted TransferModels, all from the same emotion, each to another.")
+      .def_static(
+          "load",
+          [](const py::object& path) {
+            const std::string p = path_string(path);
+            py::gil_scoped_release release;
+            return ModelBank::load(p);
+          },
+          py::arg("path"), "Reads a bank file, or a plain model file as a bank of one.")
+      .def(
+          "add", [](ModelBank& bank, const PyTransferModel& model) { bank.add(*model.fitted("ModelBank.add")); },
+          py::arg("model"), "Adds a fitted TransferModel (ValueError for another source emotion or a repeated target).")
+      .def_property_readonly("from_emotion", [](const ModelBank& b) { return b.from(); },
+                             "the emotion every model maps from (empty for an empty bank)")
+      .def_property_readonly("emotions", &ModelBank::emotions, "the target emotions, in the order the models were added")
+      .def_property_readonly("models", [](const ModelBank& b) {
+        py::list out;
+        for (const auto& model : b.models()) out.append(PyTransferModel::from_model(model));
+        return out;
+      }, "the TransferModels (copies)")
+      .def_property_readonly("metadata", [](const ModelBank& b) { return json_to_data(nlohmann::ordered_json(b.metadata())); },
+                             "facts about the bank as a whole (e.g. not_trained: the emotions left out and why)")
+      .def_property_readonly("read_from_model_file", &ModelBank::read_from_model_file,
+                             "True when loaded from a plain model file")
+      .def(
+          "select", [](const ModelBank& b, const std::string& emotion) { return PyTransferModel::from_model(b.select(emotion)); },
+          py::arg("emotion") = "",
+          "The model to `emotion` (empty: the only model of a bank of one); ValueError naming the bank's "
+          "emotions otherwise.")
+      .def("__getitem__", [](const ModelBank& b, const std::string& emotion) {
+        if (!b.contains(emotion)) throw py::key_error(emotion);
+        return PyTransferModel::from_model(b.select(emotion));
+      })
+      .def("__contains__", &ModelBank::contains)
+      .def("__len__", &ModelBank::size)
+      .def(
+          "transfer",
+          [](const ModelBank& b, const MotionClip& motion, const std::string& emotion, bool keep_head_motion,
+             std::int64_t seed, double intensity) {
+            return transfer_with(b.select(emotion), motion, keep_head_motion, seed, intensity);
+          },
+          py::arg("motion"), py::arg("emotion") = "", py::kw_only(), py::arg("keep_head_motion") = false,
+          py::arg("seed") = 1, py::arg("intensity") = 1.0,
+          "TransferModel.transfer with the model to `emotion` (may be left out for a bank of one).")
+      .def(
+          "save",
+          [](const ModelBank& b, const py::object& path) {
+            const std::string p = path_string(path);
+            py::gil_scoped_release release;
+            b.save(p);
+          },
+          py::arg("path"), "Writes the bank file (JSON, with its checksum) atomically; the CLI reads it.")
+      .def("to_json", [](const ModelBank& b) { return b.to_json().dump(); }, "the bank document's text (no checksum)")
+      .def("__repr__", [](const ModelBank& b) {
+        std::string emotions;
+        for (const auto& e : b.emotions()) emotions += (emotions.empty() ? "" : ", ") + e;
+        return "ModelBank(" + (b.empty() ? std::string("empty") : b.from() + " -> " + emotions) + ")";
+      })
+      .def(py::pickle([](const ModelBank& b) { return b.empty() ? std::string() : b.to_json().dump(); },
+                      [](const std::string& text) {
+                        return text.empty() ? ModelBank() : ModelBank::from_json(nlohmann::json::parse(text), "pickle");
+                      }));
+
   m.def(
-      "load",
-      [](const py::object& path) {
-        const std::string p = path_string(path);
-        py::gil_scoped_release release;
-        return PyTransferModel::from_model(TransferModel::load(p));
-      },
-      py::arg("path"), "Reads a model file written by TransferModel.save or `fetrans train`.");
+      "load", [](const py::object& path) { return load_any(path_string(path)); }, py::arg("path"),
+      "Reads a model file (a TransferModel) or a model bank file (a ModelBank), as written by "
+      "TransferModel.save, ModelBank.save or `fetrans train`.");
 
   m.def(
       "evaluate",
-      [](const py::object& data, const std::string& models, const py::object& pair, const py::kwargs& kwargs) {
+      [](const py::object& data, const std::string& models, const py::object& pair, const py::object& report,
+         const py::kwargs& kwargs) {
         ModelParams params;
         SplitParams splits;
         EvalParams eval;
-        std::vector<ParamEntry> entries;
-        params.add_entries(entries);
-        for (auto& e : param_entries(splits)) entries.push_back(std::move(e));
+        // In the CLI's order (splits, protocol, then the models'), so that "parameters" reads the same.
+        std::vector<ParamEntry> entries = param_entries(splits);
         for (auto& e : param_entries(eval)) entries.push_back(std::move(e));
+        params.add_entries(entries);
         apply_keywords(entries, keywords_json(kwargs), "evaluate");
         params.models.set_shared();
         const auto [from, to] = pair_of(pair);
         const auto model_list = model_entries(models, params.models);
         const Corpus corpus = corpus_of(data);
+        const std::optional<std::string> report_path =
+            report.is_none() ? std::nullopt : std::optional(path_string(report));
         nlohmann::ordered_json j;
         {
           py::gil_scoped_release release;
@@ -264,13 +376,19 @@ void bind_transfer(py::module_& m) {
           j["parameters"] = effective(entries);
           j["aligned_by_labels"] = labelled(prepared);
           j["skipped"] = prepared.skipped;
+          if (report_path)
+            write_evaluation_report(*report_path, result,
+                                    {{"corpus", corpus.root}, {"pair", {from, to}}, {"pairs", prepared.pairs.size()},
+                                     {"models", models}, {"parameters", j["parameters"]}},
+                                    "fetrans evaluate: " + from + " -> " + to);
         }
         return json_to_data(j);
       },
       py::arg("corpus"), py::arg("models") = "lr,ar,copy_input,zero_velocity",
-      py::arg("pair") = py::make_tuple("neutral", "happy"),
+      py::arg("pair") = py::make_tuple("neutral", "happy"), py::arg("report") = py::none(),
       "The paper's protocol (RMS marker error over random splits, Table I, and under test-time "
-      "noise, Table II) on a Corpus or folder, as the dict `fetrans evaluate --json` prints. "
+      "noise, Table II) on a Corpus or folder, as the dict `fetrans evaluate --json` prints; "
+      "report: an HTML file to write, the page of `fetrans evaluate --report`. "
       "Keywords: TransferModel.describe(), SplitParams and the protocol's (given_frames, runs, "
       "noise_levels, noise_targets).");
 }

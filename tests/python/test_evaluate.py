@@ -2,6 +2,10 @@
 baselines."""
 
 import math
+import os
+import re
+import subprocess
+from pathlib import Path
 
 import pytest
 
@@ -10,12 +14,24 @@ import fetrans
 MODELS = ["lr", "copy_input", "zero_velocity"]
 
 
+# Small protocol: 2 splits, one noise level on two targets (seconds, not minutes).
+PROTOCOL = {"n_components": 8, "splits": 2, "repeats": 1, "noise_levels": "0.1", "noise_targets": "input,history"}
+
+
 @pytest.fixture(scope="module")
-def results(tmp_path_factory):
-    corpus = fetrans.synth(tmp_path_factory.mktemp("corpus") / "tiny", preset="tiny", sentences=4, extra_sentences=0)
-    # Small protocol: 2 splits, one noise level on two targets (seconds, not minutes).
-    return fetrans.evaluate(corpus.root, models=",".join(MODELS), pair=("neutral", "happy"), n_components=8,
-                            splits=2, repeats=1, noise_levels="0.1", noise_targets="input,history")
+def corpus(tmp_path_factory):
+    return fetrans.synth(tmp_path_factory.mktemp("corpus") / "tiny", preset="tiny", sentences=4, extra_sentences=0)
+
+
+@pytest.fixture(scope="module")
+def report_file(tmp_path_factory):
+    return tmp_path_factory.mktemp("report") / "evaluation.html"
+
+
+@pytest.fixture(scope="module")
+def results(corpus, report_file):
+    return fetrans.evaluate(corpus.root, models=",".join(MODELS), pair=("neutral", "happy"), report=report_file,
+                            **PROTOCOL)
 
 
 def numbers(value):
@@ -67,3 +83,27 @@ def test_bad_model_list_is_a_value_error(tmp_path):
         fetrans.evaluate(tmp_path, models="lr,rbm")
     with pytest.raises(ValueError, match="unknown parameter 'nope'"):
         fetrans.evaluate(tmp_path, nope=1)
+
+
+def test_the_html_report_shows_the_tables(results, report_file):
+    page = report_file.read_text(encoding="utf-8")
+    assert "<h1>fetrans evaluate: neutral -&gt; happy</h1>" in page
+    assert all(model in page for model in MODELS)
+
+
+def test_the_report_is_the_clis_file(corpus, results, report_file, tmp_path):
+    cli = os.environ.get("FETRANS_CLI")
+    if not cli or not Path(cli).is_file():
+        pytest.skip("FETRANS_CLI is not set to the fetrans executable")
+    if "--report" not in subprocess.run([cli, "evaluate", "--help"], capture_output=True, text=True).stdout:
+        pytest.skip("this fetrans evaluate has no --report")
+    args = ["evaluate", "--corpus", corpus.root, "--models", ",".join(MODELS), "--report", str(tmp_path / "cli.html")]
+    for name, value in PROTOCOL.items():
+        args += ["--" + name.replace("_", "-"), str(value)]
+    result = subprocess.run([cli, *args], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    # Byte for byte, but for the page's fit times (wall-clock seconds differ between any two runs).
+    def deterministic(page):
+        return re.sub(rb'"fit_seconds":\{[^}]*\}', b'"fit_seconds":{}', page)
+
+    assert deterministic((tmp_path / "cli.html").read_bytes()) == deterministic(report_file.read_bytes())
