@@ -5,8 +5,8 @@ target) and bench/results/summary.md (the same as a Markdown table), and prints 
     python bench/run_bench.py --bench build/bench/bench/fetrans_bench [--repeats 5] [--clock cpu]
 
 --clock cpu times fetrans_bench and the NumPy peer by their CPU time instead of the wall clock,
-for a machine whose cores other jobs share (the DTW and C3D peers keep the wall clock; the
-2-thread rows are then left out, as CPU time says nothing of a speed-up).
+for a machine whose cores other jobs share; the DTW and C3D peers (wall clock only) and the
+2-thread rows (CPU time says nothing of a speed-up) are then left out.
 
 Ratios are fetrans's speed over the peer's (> 1: fetrans is faster): value / peer for rates,
 peer / value for times. A peer that cannot be imported is reported as missing, not fatal.
@@ -245,7 +245,7 @@ def summary_markdown(info, rows, missing):
         "are noisy and the 2-thread figure especially so.",
         "",
         f"Medians of {info['repeats']} runs after a warm-up, one thread unless said, timed by "
-        + ("the process's CPU time (fetrans and NumPy; the DTW and C3D peers by the wall clock). "
+        + ("the process's CPU time (fetrans and NumPy; the stream_step latencies by the wall clock). "
            if info["clock"] == "cpu" else "the wall clock. ")
         + "Ratio: how "
         "many times faster fetrans is than the peer (for GFLOP/s rows: the fraction of the "
@@ -325,16 +325,21 @@ def main():
                                 ONE_THREAD, "NumPy peer (float32)")
         if err:
             missing.append(("NumPy peer (float32)", err))
-        dtw_peers, err = run_json([py, str(PEERS / "dtw_peers.py"), "--repeats",
-                                   str(args.repeats)], ONE_THREAD, "DTW peers")
-        if err:
-            missing.append(("DTW peers (dtaidistance, tslearn)", err))
-        c3d_peers, err = run_json([py, str(PEERS / "c3d_peer.py"), "--repeats",
-                                   str(min(args.repeats, 3)), "--workdir", work,
-                                   "--fetrans-file", str(Path(work) / "fetrans_take.c3d")],
-                                  ONE_THREAD, "ezc3d peer")
-        if err:
-            missing.append(("ezc3d peer", err))
+        dtw_peers = c3d_peers = None
+        if args.clock == "cpu":
+            missing.append(("DTW and C3D peers", "they time by the wall clock, not comparable "
+                            "with --clock cpu"))
+        else:
+            dtw_peers, err = run_json([py, str(PEERS / "dtw_peers.py"), "--repeats",
+                                       str(args.repeats)], ONE_THREAD, "DTW peers")
+            if err:
+                missing.append(("DTW peers (dtaidistance, tslearn)", err))
+            c3d_peers, err = run_json([py, str(PEERS / "c3d_peer.py"), "--repeats",
+                                       str(min(args.repeats, 3)), "--workdir", work,
+                                       "--fetrans-file", str(Path(work) / "fetrans_take.c3d")],
+                                      ONE_THREAD, "ezc3d peer")
+            if err:
+                missing.append(("ezc3d peer", err))
     info["machine"]["load_average_end"] = list(os.getloadavg())
     info["versions"] = {k: v for src in (numpy64, dtw_peers, c3d_peers) if src
                         for k, v in src.items() if k not in ("figures", "peer", "dtype")}
