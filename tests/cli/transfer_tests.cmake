@@ -36,11 +36,11 @@ fetrans_cli_test(NAME transfer_bank_unknown_emotion REQUIRES "cli_emotions;cli_b
 fetrans_cli_test(NAME transfer_held_out_against_truth REQUIRES "cli_emotions;cli_bank"
                  ARGS transfer --model ${S}/bank.json --emotion sad --input ${E}/spk0_sen003_neutral.c3d --out sad.trc
                       --truth ${E}/spk0_sen003_sad.c3d --labels ${E}/spk0_sen003_neutral.TextGrid --truth-labels ${E}/spk0_sen003_sad.TextGrid
-                 STDOUT "^RMS marker error against the truth [^\n]*spk0_sen003_sad.c3d: [0-9]+\\.[0-9][0-9][0-9] mm over [0-9]+ frames \\(both head-fixed; truth aligned by labels; intensity 1\\)\n$")
+                 STDOUT "^RMS marker error against the truth [^\n]*spk0_sen003_sad.c3d: [0-9]+\\.[0-9][0-9][0-9] mm over [0-9]+ frames \\(the neutral input: [0-9]+\\.[0-9][0-9][0-9] mm\\) \\(both head-fixed; truth aligned by labels; intensity 1\\)\n$")
 fetrans_cli_test(NAME transfer_truth_json_dtw REQUIRES "cli_emotions;cli_bank"
                  ARGS transfer --model ${S}/bank.json --emotion happy --input ${E}/spk0_sen003_neutral.c3d --out happy.c3d
                       --truth ${E}/spk0_sen003_happy.c3d --intensity 0.5 --json
-                 JSON "to=^happy$" "intensity=^0.5$" "takes/0/rms_error_mm=^[0-9.]+(e-?[0-9]+)?$" "takes/0/truth_alignment=^dtw \\(no labels for both takes\\)$" "failed=^0$")
+                 JSON "to=^happy$" "intensity=^0.5$" "takes/0/rms_error_mm=^[0-9.]+(e-?[0-9]+)?$" "takes/0/input_rms_error_mm=^[0-9.]+" "takes/0/truth_alignment=^dtw \\(no labels for both takes\\)$" "failed=^0$")
 fetrans_cli_test(NAME transfer_truth_needs_one_input REQUIRES "cli_emotions;cli_bank"
                  ARGS transfer --model ${S}/bank.json --emotion sad --input ${E}/spk0_sen002_neutral.c3d ${E}/spk0_sen003_neutral.c3d
                       --out-dir out --truth ${E}/spk0_sen003_sad.c3d EXIT 2 STDERR "--truth: compares one input with its truth, but 2 inputs")

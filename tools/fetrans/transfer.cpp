@@ -138,9 +138,15 @@ void setup_transfer(CLI::App& app) {
       try {
         const MotionClip take = read_motion(inputs[i]);
         HeadFixedTransfer fixed = model.transfer_head_fixed(take, s.options);
-        std::optional<TruthComparison> comparison;
-        if (truth) comparison = compare_with_truth(model, fixed, *truth, labels ? &*labels : nullptr,
-                                                   truth_labels ? &*truth_labels : nullptr);
+        std::optional<TruthComparison> comparison, unchanged;
+        if (truth) {
+          const PhonemeTrack* input_phones = labels ? &*labels : nullptr;
+          const PhonemeTrack* truth_phones = truth_labels ? &*truth_labels : nullptr;
+          comparison = compare_with_truth(model, fixed, *truth, input_phones, truth_phones);
+          // For scale: how far the (stabilised) neutral input itself is from the truth.
+          HeadFixedTransfer input_as_output{fixed.input, fixed.input, {}};
+          unchanged = compare_with_truth(model, input_as_output, *truth, input_phones, truth_phones);
+        }
         write_motion(outputs[i], TransferModel::output_take(std::move(fixed), take, s.options.keep_head_motion));
         take_summary["frames"] = take.frames();
         std::cerr << "fetrans transfer: " << inputs[i] << " -> " << outputs[i] << " (" << take.frames()
@@ -148,13 +154,15 @@ void setup_transfer(CLI::App& app) {
         if (comparison) {
           take_summary["truth"] = s.truth;
           take_summary["rms_error_mm"] = comparison->rms_mm;
+          take_summary["input_rms_error_mm"] = unchanged->rms_mm;
           take_summary["truth_alignment"] = comparison->alignment;
           char line[160];
-          std::snprintf(line, sizeof line, "%.3f mm", comparison->rms_mm);
+          std::snprintf(line, sizeof line, "%.3f mm over %lld frames (the neutral input: %.3f mm)", comparison->rms_mm,
+                        static_cast<long long>(take.frames()), unchanged->rms_mm);
           if (!s.json)
-            std::cout << "RMS marker error against the truth " << s.truth << ": " << line << " over "
-                      << take.frames() << " frames (both head-fixed; truth aligned by " << comparison->alignment
-                      << "; intensity " << s.options.intensity << ")\n";
+            std::cout << "RMS marker error against the truth " << s.truth << ": " << line
+                      << " (both head-fixed; truth aligned by " << comparison->alignment << "; intensity "
+                      << s.options.intensity << ")\n";
         }
       } catch (const Error& e) {
         // One bad take in a batch is reported and the others still go through.
