@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fetrans/core/errors.hpp"
+#include "fetrans/eval/metrics.hpp"
 #include "fetrans/io/atomic_file.hpp"
 #include "fetrans/report/wireframe.hpp"
 #include "fetrans/transfer/truth.hpp"
@@ -76,15 +77,7 @@ VectorXd TransferReportData::frame_error() const {
 }
 
 double TransferReportData::overall_error() const {
-  const VectorXd error = frame_error();
-  double sum = 0.0;
-  Index count = 0;
-  for (Index t = 0; t < error.size(); ++t)
-    if (std::isfinite(error(t))) {
-      sum += error(t) * error(t);
-      ++count;
-    }
-  return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : std::numeric_limits<double>::quiet_NaN();
+  return rms_marker_error(output.data, truth ? truth->data : input.data, input.dims);
 }
 
 TransferReportData prepare_transfer_report(const TransferModel& model, const MotionClip& neutral_take,

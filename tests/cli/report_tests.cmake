@@ -13,6 +13,9 @@ fetrans_cli_test(NAME report_truth_by_dtw REQUIRES "cli_corpus;cli_lr_model"
 fetrans_cli_test(NAME report_without_truth REQUIRES "cli_corpus;cli_lr_model"
                  ARGS report --model ${S}/lr.json --input ${C}_neutral.c3d --out report.html
                  STDERR "wrote report.html \\([0-9]+ frames, neutral -> happy\\)\n$")
+fetrans_cli_test(NAME report_json REQUIRES "cli_corpus;cli_lr_model"
+                 ARGS report --model ${S}/lr.json --input ${C}_neutral.c3d --truth ${C}_happy.c3d --out report.html --json
+                 STDOUT "^{\"report\":\"report.html\",.*\"frames\":[0-9]+,\"from\":\"neutral\",\"to\":\"happy\",.*\"truth_alignment\":\"dtw \\(no labels for both takes\\)\",\"rms_error_mm\":[0-9.]+}\n$")
 fetrans_cli_test(NAME report_refuses_to_overwrite REQUIRES "cli_corpus;cli_lr_model;cli_report_html"
                  ARGS report --model ${S}/lr.json --input ${C}_neutral.c3d --out ${S}/report.html
                  EXIT 2 STDERR "fetrans: error: --out: '.*/report.html' exists; refusing to overwrite it \\(use --force\\)")

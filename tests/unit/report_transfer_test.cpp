@@ -9,6 +9,7 @@
 #include "fetrans/io/corpus.hpp"
 #include "fetrans/io/label_io.hpp"
 #include "fetrans/io/motion_io.hpp"
+#include "fetrans/transfer/truth.hpp"
 #include "eigen_near.hpp"
 #include "test_support.hpp"
 
@@ -228,6 +229,9 @@ TEST(TransferReport, PreparedFromAModelWithTruthAlignedByLabels) {
   const double error = data.overall_error();
   EXPECT_GT(error, 0.0);
   EXPECT_LT(error, 10.0);
+  // The same number as fetrans transfer --truth (compare_with_truth) gives.
+  EXPECT_DOUBLE_EQ(error, compare_with_truth(model, model.transfer_head_fixed(neutral), happy, &neutral_labels,
+                                             &happy_labels).rms_mm);
 
   // Without the truth's labels the truth is aligned by DTW and still covers every frame.
   const TransferReportData by_dtw = prepare_transfer_report(model, neutral, neutral_labels, happy);

@@ -19,6 +19,7 @@ void setup_report(CLI::App& app) {
     TransferOptions options;
     ParamFlags flags;
     bool force = false;
+    bool json = false;
   };
   auto state = std::make_shared<State>();
   cmd->add_option("--model", state->model, "Model file from fetrans train")->required()->type_name("FILE");
@@ -33,6 +34,7 @@ void setup_report(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_option("--out", state->out, "The HTML file to write")->required()->type_name("FILE.html");
   cmd->add_flag("--force", state->force, "Overwrite the output if it exists (never an input)");
+  cmd->add_flag("--json", state->json, "Print a JSON summary on stdout (and the error against --truth)");
   state->flags.add(cmd, state->options, "Transfer");
   cmd->callback([state] {
     state->flags.apply();
@@ -56,10 +58,18 @@ void setup_report(CLI::App& app) {
     write_transfer_report(state->out, data);
     std::cerr << "fetrans report: wrote " << state->out << " (" << data.input.frames() << " frames, "
               << model.from() << " -> " << model.to();
-    if (data.truth)
+    nlohmann::ordered_json summary{{"report", state->out}, {"model_file", state->model}, {"input", state->input},
+                                   {"frames", data.input.frames()}, {"from", model.from()}, {"to", model.to()},
+                                   {"intensity", state->options.intensity}, {"seed", state->options.seed}};
+    if (data.truth) {
+      summary["truth"] = state->truth;
+      summary["truth_alignment"] = data.details["truth alignment"];
+      summary["rms_error_mm"] = data.overall_error();
       std::cerr << ", truth aligned by " << data.details["truth alignment"].get<std::string>() << ", RMS error "
                 << data.overall_error() << " mm";
+    }
     std::cerr << ")\n";
+    if (state->json) print_json(summary);
   });
 }
 

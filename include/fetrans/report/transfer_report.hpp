@@ -31,7 +31,9 @@ struct TransferReportData {
   /// The curve the page plots (#frames, mm): frame_rms_error() of the output against the truth,
   /// or, without a truth, against the input (how far the transfer moved each frame).
   VectorXd frame_error() const;
-  /// sqrt of the mean over frames of frame_error()² (frames that are NaN left out; NaN if all are).
+  /// The paper's RMS marker error (eval/metrics.hpp, pooled over every frame and marker) of the
+  /// output against the truth, or without a truth against the input: the number
+  /// `fetrans transfer --truth` prints for the same take.
   double overall_error() const;
 };
 
