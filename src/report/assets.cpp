@@ -322,7 +322,8 @@ const char* const kPlayerScript = R"JS(
   curve.addEventListener('pointerdown', function (e) { curve.setPointerCapture(e.pointerId); curveSeek(e); });
   curve.addEventListener('pointermove', function (e) { if (e.buttons) curveSeek(e); });
   document.addEventListener('keydown', function (e) {
-    if (e.target && (e.target.tagName === 'SELECT' || e.target.tagName === 'INPUT')) return;
+    // Controls handle their own keys (space on a focused Play button would toggle twice).
+    if (e.target && /^(SELECT|INPUT|BUTTON)$/.test(e.target.tagName)) return;
     if (e.key === ' ') { e.preventDefault(); setPlaying(!playing); }
     else if (e.key === 'ArrowRight') { setPlaying(false); seek(frame + 1); }
     else if (e.key === 'ArrowLeft') { setPlaying(false); seek(frame - 1); }

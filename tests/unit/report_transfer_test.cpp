@@ -164,7 +164,20 @@ TEST(TransferReport, WithoutTruthTheCurveIsTheTransfersDisplacement) {
   EXPECT_DOUBLE_EQ(data.overall_error(), 5.0);
 }
 
-TEST(TransferReport, GapsBecomeNull) {
+TEST(TransferReport, TwoDimensionalTakesHaveOnlyTheFrontView) {
+  TransferReportData data = small_report();
+  for (MotionClip* clip : {&data.input, &data.output, &*data.truth}) {
+    clip->dims = 2;
+    clip->data.conservativeResize(Eigen::NoChange, 8);
+  }
+  const nlohmann::json j = page_data(transfer_report_html(data));
+  EXPECT_EQ(j["dims"], 2);
+  ASSERT_EQ(j["views"].size(), 1u);
+  EXPECT_EQ(j["views"][0]["name"], "front");
+  EXPECT_EQ(clip_values(j["clips"][0]).size(), 20u * 4u * 2u);
+}
+
+TEST(TransferReport, GapsStayGaps) {
   TransferReportData data = small_report();
   data.truth->data.block(3, 0, 1, 3).setConstant(NAN);
   const nlohmann::json j = page_data(transfer_report_html(data));
