@@ -238,8 +238,8 @@ const char* const kPlayerScript = R"JS(
       var y0 = height - labelRows + 2;
       g.font = '11px system-ui, sans-serif'; g.textAlign = 'center'; g.lineWidth = 1;
       labels.forEach(function (interval, n) {
-        var x0 = plot.left + w * interval.start * fps / Math.max(F - 1, 1);
-        var x1 = plot.left + w * interval.end * fps / Math.max(F - 1, 1);
+        var x0 = Math.min(plot.right, plot.left + w * interval.start * fps / Math.max(F - 1, 1));
+        var x1 = Math.min(plot.right, plot.left + w * interval.end * fps / Math.max(F - 1, 1));
         g.fillStyle = n % 2 ? '#e8eef3' : '#dde6ee';
         g.fillRect(x0, y0, Math.max(1, x1 - x0), labelRows - 6);
         if (x1 - x0 > g.measureText(interval.label).width + 4) {
