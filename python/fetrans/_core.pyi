@@ -463,6 +463,11 @@ class TransferModel:
         corpus: Union[Corpus, PathLike],
         pair: tuple[str, str] = ("neutral", "happy"),
         progress: Optional[Callable[[dict[str, Any]], Optional[bool]]] = None,
+        *,
+        cancel: Optional[CancelFlag] = None,
+        checkpoint_every: int = 0,
+        checkpoint: Optional[PathLike] = None,
+        resume_from: Optional[PathLike] = None,
     ) -> TransferModel: ...
     def transfer(
         self, motion: Motion, *, keep_head_motion: bool = False, seed: int = 1, intensity: float = 1.0

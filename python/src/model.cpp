@@ -264,11 +264,6 @@ void bind_iotrbm(py::module_& m) {
       "array each, or lists of them; inputs None for a TRBM.");
 }
 
-/// Cancels a training from another thread: the trainer reads it after every minibatch.
-struct CancelFlag {
-  std::atomic<bool> flag{false};
-};
-
 void bind_trainer(py::module_& m) {
   using Result = TrainingResult<double>;
   using Checkpoint = TrainingCheckpoint<double>;

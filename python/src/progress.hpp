@@ -1,8 +1,9 @@
 #pragma once
-// A Python progress callback as the trainer's ProgressCallback.
+// A Python progress callback as the trainer's ProgressCallback, and the cancel flag.
 
 #include <pybind11/pybind11.h>
 
+#include <atomic>
 #include <exception>
 
 #include "fetrans/model/cd_trainer.hpp"
@@ -17,5 +18,11 @@ namespace py = pybind11;
 /// has returned. An empty callback for None. The callback holds `progress` and `error` by
 /// reference (no reference count to touch without the GIL): use it only while both live.
 ProgressCallback python_progress(const py::object& progress, std::exception_ptr& error);
+
+/// fetrans.CancelFlag: cancels a training from another thread; the trainer reads it after every
+/// minibatch.
+struct CancelFlag {
+  std::atomic<bool> flag{false};
+};
 
 }  // namespace fetrans::python

@@ -6,6 +6,7 @@
 
 #include <exception>
 #include <memory>
+#include <optional>
 
 #include "bindings.hpp"
 #include "fetrans/core/errors.hpp"
@@ -119,18 +120,37 @@ class PyTransferModel {
     return out;
   }
 
-  void fit(const py::object& data, const py::object& pair, const py::object& progress) {
+  /// checkpoint: a file to write a TransferCheckpoint to every checkpoint_every epochs;
+  /// resume_from: such a file to continue from.
+  void fit(const py::object& data, const py::object& pair, const py::object& progress, const CancelFlag* cancel,
+           int checkpoint_every, const py::object& checkpoint, const py::object& resume_from) {
     const Corpus corpus = corpus_of(data);
     const auto [from, to] = pair_of(pair);
     std::exception_ptr callback_error;
-    const ProgressCallback report = python_progress(progress, callback_error);
+    TransferTrainingHooks hooks;
+    hooks.progress = python_progress(progress, callback_error);
+    hooks.cancel = cancel ? &cancel->flag : nullptr;
+    hooks.checkpoint_every = checkpoint_every;
+    const nlohmann::json parameters = nlohmann::json::parse(effective(entries()).dump());
+    if (!checkpoint.is_none()) {
+      const std::string path = path_string(checkpoint);
+      const nlohmann::json configuration{{"corpus", corpus.root}, {"pair", {from, to}}, {"parameters", parameters}};
+      hooks.checkpoint = [path, configuration](const TransferCheckpoint& c) {  // no Python: no GIL
+        TransferCheckpoint copy = c;
+        copy.configuration = configuration;
+        copy.save(path);
+      };
+    }
+    const std::string resume_path = resume_from.is_none() ? std::string() : path_string(resume_from);
     std::shared_ptr<TransferModel> model;
     {
       py::gil_scoped_release release;
+      std::optional<TransferCheckpoint> resumed;
+      if (!resume_path.empty()) hooks.resume_from = &resumed.emplace(TransferCheckpoint::load(resume_path));
       const PreparedPairs prepared = prepare_pairs(corpus, from, to, params_.pipeline, params_.align);
-      model = std::make_shared<TransferModel>(TransferModel::train(prepared, kind_, params_.models, from, to, report));
+      model = std::make_shared<TransferModel>(TransferModel::train(prepared, kind_, params_.models, from, to, hooks));
       model->metadata()["corpus"] = corpus.root;
-      model->metadata()["parameters"] = nlohmann::json::parse(effective(entries()).dump());
+      model->metadata()["parameters"] = parameters;
     }
     if (callback_error) std::rethrow_exception(callback_error);
     fitted_ = std::move(model);
@@ -221,15 +241,23 @@ void bind_transfer(py::module_& m) {
       .def_property_readonly("metadata", [](const PyTransferModel& s) {
         return json_to_data(nlohmann::ordered_json(s.fitted("metadata")->metadata()));
       }, "training facts (pairs, frames, alignment, seconds, corpus, parameters) as a dict")
-      .def("fit", [](PyTransferModel& s, const py::object& data, const py::object& pair, const py::object& progress) {
-             s.fit(data, pair, progress);
-             return &s;
-           },
-           py::arg("corpus"), py::arg("pair") = py::make_tuple("neutral", "happy"), py::arg("progress") = py::none(),
-           py::return_value_policy::reference,
-           "Prepares the corpus's (from, to) pairs (a Corpus or a folder) and fits; returns self. "
-           "progress(dict) sees every IOTRBM epoch; returning False or raising stops training "
-           "(an exception is re-raised).")
+      .def(
+          "fit",
+          [](PyTransferModel& s, const py::object& data, const py::object& pair, const py::object& progress,
+             const CancelFlag* cancel, int checkpoint_every, const py::object& checkpoint,
+             const py::object& resume_from) {
+            s.fit(data, pair, progress, cancel, checkpoint_every, checkpoint, resume_from);
+            return &s;
+          },
+          py::arg("corpus"), py::arg("pair") = py::make_tuple("neutral", "happy"), py::arg("progress") = py::none(),
+          py::kw_only(), py::arg("cancel") = py::none(), py::arg("checkpoint_every") = 0,
+          py::arg("checkpoint") = py::none(), py::arg("resume_from") = py::none(), py::return_value_policy::reference,
+          "Prepares the corpus's (from, to) pairs (a Corpus or a folder) and fits; returns self. "
+          "progress(dict) sees every IOTRBM epoch; returning False or raising stops training "
+          "(an exception is re-raised). IOTRBM only: a CancelFlag set from another thread stops "
+          "training after the current minibatch (metadata training_stop: cancelled); checkpoint: "
+          "a file written (atomically) every checkpoint_every epochs, from which resume_from "
+          "continues to the same model as an uninterrupted fit (same corpus and parameters).")
       .def(
           "transfer",
           [](const PyTransferModel& s, const MotionClip& motion, bool keep_head_motion, std::int64_t seed,

@@ -305,3 +305,21 @@ def test_a_raising_checkpoint_callback_stops_training():
     inputs, outputs = sequences()
     with pytest.raises(KeyError, match="2"):
         fetrans.CdTrainer(**TRAIN).train(inputs, outputs, checkpoint_every=2, checkpoint=sink)
+
+
+def test_another_thread_cancels_a_long_training():
+    # train() releases the GIL: the main thread runs while it trains and sets the flag, which
+    # stops training after the current minibatch, long before its 20000 epochs.
+    import threading
+
+    inputs, outputs = sequences()
+    flag = fetrans.CancelFlag()
+    out = {}
+    trainer = fetrans.CdTrainer(**{**TRAIN, "epochs": 20000, "patience": 0})
+    worker = threading.Thread(target=lambda: out.update(result=trainer.train(inputs, outputs, cancel=flag)))
+    worker.start()
+    worker.join(timeout=0.2)
+    flag.set()
+    worker.join(timeout=60)
+    assert not worker.is_alive()
+    assert out["result"].stop == "cancelled" and out["result"].epochs_run < 20000

@@ -1,6 +1,7 @@
 """TransferModel from Python on a tiny generated corpus: fit, transfer, save/load, pickle, the
 parameters, the progress callback, and the GIL released while training."""
 
+import json
 import pickle
 import threading
 import time
@@ -156,3 +157,22 @@ def test_training_leaves_other_python_threads_running(corpus):
     assert length > 0.05, "the fit is too short to tell"
     middle = [t for t in stamps if start + 0.25 * length < t < start + 0.75 * length]
     assert len(middle) >= 5
+
+
+def test_checkpoint_then_resume_gives_the_same_model(corpus, tmp_path):
+    params = {"n_components": 8, "epochs": 4, "validation_fraction": 0.0}
+    path = tmp_path / "run.checkpoint.json"
+    whole = fetrans.TransferModel("iotrbm", **params).fit(corpus, checkpoint_every=3, checkpoint=path)
+    assert json.loads(path.read_text())["format"] == "fetrans-transfer-checkpoint"
+    # The file holds epoch 3: the resumed fit trains epoch 4 only and ends with the same model.
+    resumed = fetrans.TransferModel("iotrbm", **params).fit(corpus, resume_from=path)
+    assert resumed.to_json() == whole.to_json()
+
+
+def test_a_cancel_flag_stops_fitting(corpus):
+    flag = fetrans.CancelFlag()
+    flag.set()
+    model = fetrans.TransferModel("iotrbm", n_components=8, epochs=3).fit(corpus, cancel=flag)
+    assert model.fitted and model.metadata["training_stop"] == "cancelled"
+    with pytest.raises(ValueError):
+        fetrans.TransferModel("lr", n_components=8).fit(corpus, cancel=flag)  # an IOTRBM only
