@@ -72,7 +72,8 @@ void bind_report(py::module_& m) {
       .def_property_readonly("frame_error", [](const TransferReport& r) { return r.data.frame_error(); },
                              "#frames: RMS marker error (mm) against the truth, or against the input without one")
       .def_property_readonly("overall_error", [](const TransferReport& r) { return r.data.overall_error(); },
-                             "sqrt of the mean of frame_error² over its non-NaN frames (mm)")
+                             "the paper's RMS marker error (mm, pooled over every frame and marker) against the truth, "
+                             "or the input without one: what fetrans transfer --truth prints")
       .def(
           "save",
           [](const TransferReport& r, const py::object& path) {

@@ -41,7 +41,8 @@ def test_report_with_a_truth_compares_the_output_with_it(corpus, model_file, tmp
     assert report.output.frames == frames and report.truth.frames == frames
     errors = report.frame_error
     assert errors.shape == (frames,) and np.isfinite(errors).all()
-    # overall_error is the RMS of the per-frame errors (the same sum: 1e-12 relative).
+    # overall_error pools every frame and marker; with every marker in every frame (no gaps after
+    # the pipeline) that is the RMS of the per-frame errors (the same sums: 1e-12 relative).
     assert report.overall_error == pytest.approx(np.sqrt(np.mean(errors**2)), rel=1e-12)
     assert (tmp_path / "page.html").read_text(encoding="utf-8") == report.html
     assert report.html.lstrip().lower().startswith("<!doctype html")
