@@ -76,3 +76,11 @@ foreach(scenario determinism resume sigint checksum)
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/scenario_${scenario}.cmake")
   set_tests_properties(cli.scenario_${scenario} PROPERTIES FIXTURES_REQUIRED cli_emotions TIMEOUT 120)
 endforeach()
+# --quiet: nothing on stderr but errors (here none: the default corpus line, the pairs and the
+# progress are all left out).
+fetrans_cli_test(NAME train_quiet REQUIRES cli_emotions
+                 ARGS train --corpus ${E} --epochs 2 --gibbs-steps 2 --hidden-units 4 --n-components 6 --out q.json --quiet
+                 STDERR "^$")
+fetrans_cli_test(NAME transfer_quiet_json REQUIRES "cli_emotions;cli_bank"
+                 ARGS transfer --model ${S}/bank.json --emotion sad --input ${E}/spk0_sen003_neutral.c3d --out q.c3d --quiet --json
+                 STDERR "^$" JSON "takes/0/frames=^[0-9]+$")

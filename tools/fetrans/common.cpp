@@ -24,7 +24,7 @@ void CorpusOptions::add_to(CLI::App* cmd) {
 }
 
 Corpus CorpusOptions::load() const {
-  return load_corpus(corpus.empty() ? synth::default_corpus_dir(1, &std::cerr) : corpus);
+  return load_corpus(corpus.empty() ? synth::default_corpus_dir(1, &log()) : corpus);
 }
 
 std::pair<std::string, std::string> CorpusOptions::emotions() const {
@@ -71,6 +71,7 @@ void CorpusOptions::resolve(PairTargets& targets, const Corpus& corpus) {
 }
 
 namespace {
+bool quiet_mode = false;
 bool json_document_printed = false;
 std::atomic<bool> interrupted{false};
 std::atomic<int> interrupt_signal{0};
@@ -82,6 +83,13 @@ extern "C" void on_interrupt(int signal) {
   interrupted = true;
 }
 }  // namespace
+
+std::ostream& log() {
+  static std::ostream nowhere(nullptr);  // no buffer: every write is dropped
+  return quiet_mode ? nowhere : std::cerr;
+}
+
+void set_quiet(bool quiet) { quiet_mode = quiet; }
 
 void print_json(const nlohmann::ordered_json& document) {
   std::cout << document.dump() << "\n" << std::flush;

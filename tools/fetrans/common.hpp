@@ -40,6 +40,11 @@ struct CorpusOptions {
   static void resolve(PairTargets& targets, const Corpus& corpus);
 };
 
+/// Where progress and information lines go: stderr, or nowhere after set_quiet(true) (--quiet).
+/// Errors always go to stderr.
+std::ostream& log();
+void set_quiet(bool quiet);
+
 /// Prints one JSON document on stdout (the only thing a --json command writes there) and
 /// remembers it, so that an error after it adds no second document.
 void print_json(const nlohmann::ordered_json& document);

@@ -69,14 +69,14 @@ struct Trained {
 Trained train_one(const TrainState& s, const Corpus& corpus, const std::string& from, const std::string& to,
                   const std::string& out, const TransferCheckpoint* resume_from) {
   const std::string label = "fetrans train";
-  std::cerr << label << ": preparing the (" << from << ", " << to << ") pairs of " << corpus.root << "\n";
+  log() << label << ": preparing the (" << from << ", " << to << ") pairs of " << corpus.root << "\n";
   const PreparedPairs prepared = prepare_pairs(corpus, from, to, s.options.pipeline, s.options.align);
-  report_prepared(std::cerr, prepared, label);
-  std::cerr << label << ": fitting " << s.kind << " on " << prepared.pairs.size() << " pairs (" << from << " -> " << to
+  report_prepared(log(), prepared, label);
+  log() << label << ": fitting " << s.kind << " on " << prepared.pairs.size() << " pairs (" << from << " -> " << to
             << ")\n";
   Trained trained;
   TransferTrainingHooks hooks;
-  const ProgressCallback print = training_progress(std::cerr, label);
+  const ProgressCallback print = training_progress(log(), label);
   hooks.progress = [&](const TrainingProgress& p) {
     print(p);
     return s.stop_after_epoch == 0 || p.epoch < s.stop_after_epoch;
@@ -153,6 +153,7 @@ void setup_train(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->group("");  // hidden from --help
   cmd->add_flag("--force", state->force, "Overwrite --out if it exists");
+  cmd->add_flag_callback("--quiet", [] { set_quiet(true); }, "No progress or information lines on stderr (errors still)");
   cmd->add_flag("--json", state->json, "Print a JSON summary on stdout");
   state->options.add_to(cmd);
   cmd->callback([state, cmd] {
@@ -175,7 +176,7 @@ void setup_train(CLI::App& app) {
     const Corpus corpus = hold_out(s.corpus.load(), s.hold_out);
     CorpusOptions::resolve(targets, corpus);
     if (resume_from)
-      std::cerr << "fetrans train: resuming " << s.resume << " after epoch " << resume_from->trainer.epoch << "\n";
+      log() << "fetrans train: resuming " << s.resume << " after epoch " << resume_from->trainer.epoch << "\n";
 
     nlohmann::ordered_json summary{{"model_file", out}, {"kind", s.kind}, {"from", targets.from}};
     if (!targets.bank) {
@@ -184,7 +185,7 @@ void setup_train(CLI::App& app) {
       if (!trained.checkpoint.empty()) fs::remove(trained.checkpoint);
       const auto one = model_summary(trained.model);
       for (const auto& [key, value] : one.items()) summary[key] = value;
-      std::cerr << "fetrans train: wrote " << out << " (" << s.kind << ", " << one["pairs"] << " pairs, "
+      log() << "fetrans train: wrote " << out << " (" << s.kind << ", " << one["pairs"] << " pairs, "
                 << trained.model.training_seconds() << " s)\n";
     } else {
       ModelBank bank;
@@ -198,7 +199,7 @@ void setup_train(CLI::App& app) {
           // prepare_pairs found no usable pair for this emotion: the others still train.
           if (std::string(e.what()).find("prepare_pairs:") == std::string::npos) throw;
           not_trained[to] = e.what();
-          std::cerr << "fetrans train: no model for " << to << ": " << e.what() << "\n";
+          log() << "fetrans train: no model for " << to << ": " << e.what() << "\n";
         }
       }
       if (bank.empty())
@@ -209,10 +210,10 @@ void setup_train(CLI::App& app) {
       summary["emotions"] = bank.emotions();
       summary["models"] = models;
       summary["not_trained"] = not_trained;
-      std::cerr << "fetrans train: wrote the model bank " << out << " (" << s.kind << " models to "
+      log() << "fetrans train: wrote the model bank " << out << " (" << s.kind << " models to "
                 << nlohmann::json(bank.emotions()).dump() << ")";
-      if (!not_trained.empty()) std::cerr << "; not trained (no usable pairs): " << not_trained.size() << " emotions";
-      std::cerr << "\n";
+      if (!not_trained.empty()) log() << "; not trained (no usable pairs): " << not_trained.size() << " emotions";
+      log() << "\n";
     }
     summary["held_out"] = s.hold_out;
     if (s.json) print_json(summary);

@@ -84,6 +84,7 @@ void setup_transfer(CLI::App& app) {
   cmd->add_option("--truth-labels", state->truth_labels, "The --truth take's phone labels")->type_name("FILE");
   state->flags.add(cmd, state->options, "Transfer");
   cmd->add_flag("--force", state->force, "Overwrite outputs that exist (never the inputs)");
+  cmd->add_flag_callback("--quiet", [] { set_quiet(true); }, "No progress or information lines on stderr (errors still)");
   cmd->add_flag("--json", state->json, "Print a JSON summary on stdout (each take, and the error against --truth)");
   cmd->callback([state] {
     State& s = *state;
@@ -149,7 +150,7 @@ void setup_transfer(CLI::App& app) {
         }
         write_motion(outputs[i], TransferModel::output_take(std::move(fixed), take, s.options.keep_head_motion));
         take_summary["frames"] = take.frames();
-        std::cerr << "fetrans transfer: " << inputs[i] << " -> " << outputs[i] << " (" << take.frames()
+        log() << "fetrans transfer: " << inputs[i] << " -> " << outputs[i] << " (" << take.frames()
                   << " frames, " << model.from() << " -> " << model.to() << ")\n";
         if (comparison) {
           take_summary["truth"] = s.truth;
