@@ -185,7 +185,10 @@ MotionClip parse_csv_text(const std::string& bytes, const std::string& source, c
   const Index markers = clip.markers();
   std::vector<double> values;  // row-major while reading, one row per frame
   std::vector<double> times;
-  values.reserve(lines.size() * static_cast<std::size_t>(markers * map.dims));
+  // A row has a cell per column, so the text holds at most size / #columns rows: a wide header
+  // over many blank lines must not reserve room for rows that are not there.
+  const std::size_t max_rows = std::min(lines.size(), text.size() / std::max<std::size_t>(names.size(), 1) + 1);
+  values.reserve(max_rows * static_cast<std::size_t>(markers * map.dims));
   std::vector<double> row(static_cast<std::size_t>(markers * map.dims));
   std::vector<char> gap(static_cast<std::size_t>(markers));
   const double nan = std::numeric_limits<double>::quiet_NaN();

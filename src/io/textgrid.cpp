@@ -1,5 +1,6 @@
 #include "fetrans/io/textgrid.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -199,7 +200,8 @@ std::vector<LabelTier> parse_textgrid_text(const std::string& bytes, const std::
     if (tier_max.number < tier_min)
       throw ParseError(source, ParseError::Line{tier_max.line}, where + ": xmax before xmin");
     const std::int64_t n = expect_count(tokens, "the number of intervals or points", limit);
-    tier.intervals.reserve(static_cast<std::size_t>(n));
+    // n is only bounded by the file size: reserve a little, let a real long tier grow.
+    tier.intervals.reserve(static_cast<std::size_t>(std::min<std::int64_t>(n, 1024)));
     double previous_end = -INFINITY;
     for (std::int64_t i = 0; i < n; ++i) {
       LabelInterval interval;

@@ -81,12 +81,18 @@ MotionClip parse_trc_text(const std::string& bytes, const std::string& source) {
     throw fail(2, "NumFrames is " + text_detail::format_double(frames_declared) + " but the file has " +
                       std::to_string(lines.size()) + " lines");
   const auto frames = static_cast<Index>(frames_declared);
+  // The rows are counted before the clip is allocated, so that a NumFrames that the rows do not
+  // back (blank lines) allocates nothing.
+  Index rows = 0;
+  for (std::size_t i = 5; i < lines.size(); ++i)
+    if (!trim(lines[i]).empty() && ++rows > frames)
+      throw fail(i, "more rows than NumFrames (" + std::to_string(frames) + ")");
+  if (rows != frames)
+    throw fail(lines.size() - 1, std::to_string(rows) + " rows of data, but NumFrames is " + std::to_string(frames));
   clip.data.setConstant(frames, 3 * markers, std::numeric_limits<double>::quiet_NaN());
   Index t = 0;
   for (std::size_t i = 5; i < lines.size(); ++i) {
     if (trim(lines[i]).empty()) continue;
-    if (t == frames)
-      throw fail(i, "more rows than NumFrames (" + std::to_string(frames) + ")");
     const auto cells = split_fields(lines[i], '\t');
     if (static_cast<Index>(cells.size()) > 2 + 3 * markers && !trim(cells.back()).empty())
       throw fail(i, std::to_string(cells.size()) + " cells, expected at most " +
@@ -109,8 +115,6 @@ MotionClip parse_trc_text(const std::string& bytes, const std::string& source) {
     }
     ++t;
   }
-  if (t != frames)
-    throw fail(lines.size() - 1, std::to_string(t) + " rows of data, but NumFrames is " + std::to_string(frames));
   return clip;
 }
 

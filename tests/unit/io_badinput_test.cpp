@@ -280,6 +280,10 @@ const BadInput kBadFiles[] = {
      "unknown Units 'ft'"},
     {"TrcDuplicateMarkers", "take.trc", [] { return replaced(good_trc(), "\tB\t", "\tA\t"); }, Where::Line, 4,
      "duplicate marker name 'A'"},
+    // Regression (fuzzing): a NumFrames backed by blank lines only allocated NumFrames rows first.
+    {"TrcBlankLinesBehindNumFrames", "take.trc",
+     [] { return read_file(testing::fixture_path("io/regress/trc_blank_lines_behind_num_frames.trc").string()); },
+     Where::Line, 60005, "0 rows of data, but NumFrames is 60000"},
     {"TrcZeroDataRate", "take.trc", [] { return replaced(good_trc(), "\n100\t", "\n0\t"); }, Where::Line, 3,
      "DataRate must be positive"},
 
@@ -361,6 +365,14 @@ const BadInput kBadFiles[] = {
 
 INSTANTIATE_TEST_SUITE_P(Readers, BadInputFile, ::testing::ValuesIn(kBadFiles),
                          [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+// Regression (fuzzing): a wide header over many blank lines reserved room for a row per line
+// (1.4 GB here); the fuzz target's -malloc_limit_mb catches a relapse, this checks the result.
+TEST(BadInputRegression, WideCsvHeaderOverBlankLinesIsAClipWithoutFrames) {
+  const MotionClip clip = read_motion(testing::fixture_path("io/regress/csv_wide_header_blank_lines.csv").string());
+  EXPECT_EQ(clip.markers(), 1000);
+  EXPECT_EQ(clip.frames(), 0);
+}
 
 // ---- takes that do not fit a model -------------------------------------------------------
 
