@@ -108,8 +108,9 @@ void ModelBank::save(const std::string& path) const {
   write_file_atomically(path, j.dump() + "\n");
 }
 
-ModelBank ModelBank::load(const std::string& path) {
-  const nlohmann::json j = read_model_document(path);
+ModelBank ModelBank::load(const std::string& path) { return from_file_document(read_model_document(path), path); }
+
+ModelBank ModelBank::from_file_document(const nlohmann::json& j, const std::string& path) {
   if (j.is_object() && j.contains("format") && j["format"] == TransferModel::kFormat) {
     ModelBank bank = from_json(j, path);
     if (j["version"].get<int>() >= 2) require_checksum(j, path);  // as TransferModel::load

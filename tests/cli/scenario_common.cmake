@@ -3,7 +3,7 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 # fetrans(EXIT code ARGS ...): runs fetrans in WORK_DIR, fails unless it exits with `code`;
-# its stderr is left in FETRANS_STDERR.
+# its stdout and stderr are left in FETRANS_STDOUT and FETRANS_STDERR.
 function(fetrans)
   cmake_parse_arguments(F "" "EXIT" "ARGS" ${ARGN})
   execute_process(COMMAND "${EXE}" ${F_ARGS} WORKING_DIRECTORY "${WORK_DIR}"
@@ -11,6 +11,7 @@ function(fetrans)
   if(NOT rc STREQUAL F_EXIT)
     message(FATAL_ERROR "expected exit ${F_EXIT}, got ${rc}: fetrans ${F_ARGS}\nstdout:\n${out}\nstderr:\n${err}")
   endif()
+  set(FETRANS_STDOUT "${out}" PARENT_SCOPE)
   set(FETRANS_STDERR "${err}" PARENT_SCOPE)
 endfunction()
 

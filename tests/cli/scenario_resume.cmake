@@ -8,6 +8,13 @@ if(NOT FETRANS_STDERR MATCHES "run.json was not written; the last checkpoint \\(
 endif()
 expect_exists(run.json NO)
 expect_exists(run.checkpoint.json YES)
+fetrans(EXIT 0 ARGS inspect run.checkpoint.json --json)
+string(JSON kind GET "${FETRANS_STDOUT}" kind)
+string(JSON epoch GET "${FETRANS_STDOUT}" epoch)
+string(JSON corpus GET "${FETRANS_STDOUT}" configuration corpus)
+if(NOT kind STREQUAL "checkpoint" OR NOT epoch EQUAL 2 OR NOT corpus STREQUAL CORPUS)
+  message(FATAL_ERROR "inspect of the checkpoint:\n${FETRANS_STDOUT}")
+endif()
 # The checkpoint sets the corpus and the parameters: the same flags again are refused.
 fetrans(EXIT 2 ARGS train --resume run.checkpoint.json --corpus ${CORPUS} --out run.json)
 fetrans(EXIT 0 ARGS train --resume run.checkpoint.json --out run.json)

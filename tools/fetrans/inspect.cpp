@@ -30,10 +30,31 @@ nlohmann::ordered_json describe_model(const TransferModel& model) {
   return j;
 }
 
-// A model file (kind "model") or a model bank (kind "model_bank", with each model described).
-nlohmann::ordered_json describe_model_file(const std::string& path) {
-  const ModelBank bank = ModelBank::load(path);
+nlohmann::ordered_json describe_checkpoint(const nlohmann::json& doc, const std::string& path) {
+  const TransferCheckpoint c = TransferCheckpoint::from_json(doc, path);
   nlohmann::ordered_json j;
+  j["kind"] = "checkpoint";
+  j["pair"] = {c.from, c.to};
+  j["model"] = c.kind;
+  j["epoch"] = c.trainer.epoch;
+  j["best_epoch"] = c.trainer.best_epoch;
+  j["epochs"] = c.trainer.params.epochs;
+  j["configuration"] = c.configuration;
+  return j;
+}
+
+// A model file (kind "model"), a model bank (kind "model_bank", with each model described) or a
+// training checkpoint (kind "checkpoint").
+nlohmann::ordered_json describe_json_file(const std::string& path) {
+  const nlohmann::json doc = read_model_document(path);
+  nlohmann::ordered_json j;
+  if (doc.is_object() && doc.contains("format") && doc["format"] == TransferCheckpoint::kFormat) {
+    j = describe_checkpoint(doc, path);
+    j["file"] = path;
+    j["bytes"] = fs::file_size(path);
+    return j;
+  }
+  const ModelBank bank = ModelBank::from_file_document(doc, path);
   if (bank.read_from_model_file()) {
     j = describe_model(bank.models().front());
   } else {
@@ -94,10 +115,11 @@ void print_text(const nlohmann::ordered_json& j) {
 }  // namespace
 
 void setup_inspect(CLI::App& app) {
-  auto* cmd = app.add_subcommand("inspect", "Describe a model file, a take (.c3d, .trc, .csv) or a corpus folder");
+  auto* cmd = app.add_subcommand(
+      "inspect", "Describe a model file, a model bank, a training checkpoint, a take (.c3d, .trc, .csv) or a corpus folder");
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("path", *path, "Model file, take or corpus folder")->required()->type_name("PATH");
+  cmd->add_option("path", *path, "Model, bank or checkpoint file (.json), take or corpus folder")->required()->type_name("PATH");
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([path, json] {
     nlohmann::ordered_json j;
@@ -105,7 +127,7 @@ void setup_inspect(CLI::App& app) {
       j = describe_corpus(*path);
     } else {
       const std::string ext = fs::path(*path).extension().string();
-      j = ext == ".json" ? describe_model_file(*path) : describe_take(*path);
+      j = ext == ".json" ? describe_json_file(*path) : describe_take(*path);
     }
     if (*json) {
       print_json(j);

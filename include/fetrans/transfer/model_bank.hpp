@@ -67,6 +67,8 @@ class ModelBank {
   /// ParseError for malformed JSON or a missing or wrong checksum, InvalidArgument naming the
   /// file for a wrong format, a newer version or inconsistent models.
   static ModelBank load(const std::string& path);
+  /// load() of a document already read from `path` (read_model_document).
+  static ModelBank from_file_document(const nlohmann::json& j, const std::string& path);
 
  private:
   std::vector<TransferModel> models_;
