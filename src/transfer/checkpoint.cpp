@@ -3,7 +3,6 @@
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/json.hpp"
 #include "fetrans/core/version.hpp"
-#include "fetrans/io/atomic_file.hpp"
 #include "fetrans/transfer/transfer_model.hpp"
 
 namespace fetrans {
@@ -53,9 +52,7 @@ TransferCheckpoint TransferCheckpoint::from_json(const nlohmann::json& j, const 
 }
 
 void TransferCheckpoint::save(const std::string& path) const {
-  nlohmann::ordered_json j = to_json();
-  j["checksum"] = content_checksum(nlohmann::json(j));
-  write_file_atomically(path, j.dump() + "\n");
+  write_model_document(path, to_json());
 }
 
 TransferCheckpoint TransferCheckpoint::load(const std::string& path) {

@@ -5,7 +5,6 @@
 #include "fetrans/core/errors.hpp"
 #include "fetrans/core/json.hpp"
 #include "fetrans/core/version.hpp"
-#include "fetrans/io/atomic_file.hpp"
 
 namespace fetrans {
 
@@ -103,9 +102,7 @@ ModelBank ModelBank::from_json(const nlohmann::json& j, const std::string& sourc
 }
 
 void ModelBank::save(const std::string& path) const {
-  nlohmann::ordered_json j = to_json();
-  j["checksum"] = content_checksum(nlohmann::json(j));
-  write_file_atomically(path, j.dump() + "\n");
+  write_model_document(path, to_json());
 }
 
 ModelBank ModelBank::load(const std::string& path) { return from_file_document(read_model_document(path), path); }

@@ -58,6 +58,11 @@ nlohmann::json read_model_document(const std::string& path) {
   }
 }
 
+void write_model_document(const std::string& path, nlohmann::ordered_json document) {
+  document["checksum"] = content_checksum(nlohmann::json(document));
+  write_file_atomically(path, document.dump() + "\n");
+}
+
 TransferModel TransferModel::train(const PreparedPairs& prepared, const std::string& kind,
                                    const ModelChoice& params, const std::string& from,
                                    const std::string& to, const ProgressCallback& progress) {
@@ -252,9 +257,7 @@ TransferModel TransferModel::from_json(const nlohmann::json& j, const std::strin
 }
 
 void TransferModel::save(const std::string& path) const {
-  nlohmann::ordered_json j = to_json();
-  j["checksum"] = content_checksum(nlohmann::json(j));
-  write_file_atomically(path, j.dump() + "\n");
+  write_model_document(path, to_json());
 }
 
 TransferModel TransferModel::load(const std::string& path) {

@@ -2,6 +2,9 @@
 // model file bytes as the uninterrupted one.
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <stdexcept>
+
 #include "fetrans/io/atomic_file.hpp"
 #include "transfer_test_corpus.hpp"
 
@@ -24,6 +27,19 @@ const PreparedPairs& happy_pairs() {
   static const PreparedPairs prepared =
       prepare_pairs(testing::small_emotion_corpus(), "neutral", "happy", testing::small_pipeline(), AlignParams());
   return prepared;
+}
+
+// The checkpoint of a one-epoch training.
+TransferCheckpoint one_epoch_checkpoint() {
+  std::optional<TransferCheckpoint> taken;
+  TransferTrainingHooks hooks;
+  hooks.checkpoint_every = 1;
+  hooks.checkpoint = [&](const TransferCheckpoint& c) { taken = c; };
+  ModelChoice one_epoch = small_iotrbm();
+  one_epoch.training.epochs = 1;
+  TransferModel::train(happy_pairs(), "iotrbm", one_epoch, "neutral", "happy", hooks);
+  if (!taken) throw std::logic_error("no checkpoint after one epoch");
+  return *taken;
 }
 
 TEST(TransferCheckpoint, AResumedRunSavesTheSameBytesAsAnUninterruptedOne) {
@@ -61,17 +77,10 @@ TEST(TransferCheckpoint, AResumedRunSavesTheSameBytesAsAnUninterruptedOne) {
 }
 
 TEST(TransferCheckpoint, RefusesAnotherPairKindOrPipelineAndHooksOnModelsWithoutEpochs) {
-  std::optional<TransferCheckpoint> taken;
-  TransferTrainingHooks hooks;
-  hooks.checkpoint_every = 1;
-  hooks.checkpoint = [&](const TransferCheckpoint& c) { taken = c; };
-  ModelChoice one_epoch = small_iotrbm();
-  one_epoch.training.epochs = 1;
-  TransferModel::train(happy_pairs(), "iotrbm", one_epoch, "neutral", "happy", hooks);
-  ASSERT_TRUE(taken);
+  const TransferCheckpoint taken = one_epoch_checkpoint();
 
   TransferTrainingHooks resume;
-  resume.resume_from = &*taken;
+  resume.resume_from = &taken;
   EXPECT_NE(error_of<InvalidArgument>([&] {
               TransferModel::train(happy_pairs(), "iotrbm", small_iotrbm(), "neutral", "sad", resume);
             }).find("the checkpoint is of a iotrbm model from neutral to happy"),
@@ -84,6 +93,8 @@ TEST(TransferCheckpoint, RefusesAnotherPairKindOrPipelineAndHooksOnModelsWithout
             }).find("the checkpoint's pipelines differ"),
             std::string::npos);
   EXPECT_NE(error_of<InvalidArgument>([&] {
+              TransferTrainingHooks hooks;
+              hooks.checkpoint_every = 1;
               TransferModel::train(happy_pairs(), "lr", small_iotrbm(), "neutral", "happy", hooks);
             }).find("need a model trained by epochs (iotrbm), not 'lr'"),
             std::string::npos);
@@ -91,16 +102,9 @@ TEST(TransferCheckpoint, RefusesAnotherPairKindOrPipelineAndHooksOnModelsWithout
 
 TEST(TransferCheckpoint, AnEditedCheckpointIsRefused) {
   const auto dir = testing::fresh_temp_dir("transfer-checkpoint-edit");
-  std::optional<TransferCheckpoint> taken;
-  TransferTrainingHooks hooks;
-  hooks.checkpoint_every = 1;
-  hooks.checkpoint = [&](const TransferCheckpoint& c) { taken = c; };
-  ModelChoice one_epoch = small_iotrbm();
-  one_epoch.training.epochs = 1;
-  TransferModel::train(happy_pairs(), "iotrbm", one_epoch, "neutral", "happy", hooks);
-  ASSERT_TRUE(taken);
+  const TransferCheckpoint taken = one_epoch_checkpoint();
   const std::string path = (dir / "c.json").string();
-  taken->save(path);
+  taken.save(path);
   nlohmann::json doc = nlohmann::json::parse(read_file(path));
   doc["to"] = "sad";
   write_file_atomically(path, doc.dump());

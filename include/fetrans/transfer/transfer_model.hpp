@@ -58,6 +58,10 @@ void require_checksum(const nlohmann::json& document, const std::string& source)
 /// file and the byte offset for malformed JSON.
 nlohmann::json read_model_document(const std::string& path);
 
+/// Writes `document` plus its "checksum" (content_checksum()) to `path` atomically, compactly,
+/// one line: the same document always gives the same bytes.
+void write_model_document(const std::string& path, nlohmann::ordered_json document);
+
 class TransferModel {
  public:
   static constexpr const char* kFormat = "fetrans-model";
