@@ -120,6 +120,12 @@ std::string model_text(const std::function<void(nlohmann::ordered_json&)>& edit 
   return j.dump();
 }
 
+// A model file as fetrans 0.1 wrote it before checksums (format version 1).
+void version_1(nlohmann::ordered_json& j) {
+  j["version"] = 1;
+  j.erase("checksum");
+}
+
 // The first {"rows", "cols", "data"} matrix object inside j.
 nlohmann::ordered_json* first_matrix(nlohmann::ordered_json& j) {
   if (j.is_object() && j.contains("rows") && j.contains("cols") && j.contains("data")) return &j;
@@ -178,10 +184,14 @@ TEST_P(BadInputFile, RefusedInOneLineNamingTheFileAndWhere) {
     EXPECT_EQ(e.file(), path.string());
     if (c.where == Where::Line) {
       ASSERT_TRUE(e.line().has_value()) << "no line in: " << message;
-      if (c.at >= 0) EXPECT_EQ(*e.line(), c.at) << message;
+      if (c.at >= 0) {
+        EXPECT_EQ(*e.line(), c.at) << message;
+      }
     } else if (c.where == Where::Byte) {
       ASSERT_TRUE(e.byte_offset().has_value()) << "no byte offset in: " << message;
-      if (c.at >= 0) EXPECT_EQ(*e.byte_offset(), c.at) << message;
+      if (c.at >= 0) {
+        EXPECT_EQ(*e.byte_offset(), c.at) << message;
+      }
     } else {
       EXPECT_TRUE(c.where == Where::File || c.where == Where::Named) << message;
     }
@@ -205,15 +215,20 @@ const BadInput kBadFiles[] = {
      "expected the C3D key byte 0x50.*not a C3D file"},
     {"C3dParameterBlockZero", "take.c3d", [] { return patched(good_c3d(), 0, std::string(1, '\0')); },
      Where::Byte, 0, "parameter section block number is 0"},
-    {"C3dUnknownProcessor", "take.c3d", [] { return patched(good_c3d(), 515, "Z"); }, Where::Byte, 515,
+    {"C3dUnknownProcessor", "take.c3d", [] { return patched(good_c3d(), 515, "Z"); },
+     Where::Byte, 515,
      "unknown processor type 90, expected 84 \\(Intel\\)"},
     {"C3dParameterSectionPastTheEnd", "take.c3d", [] { return patched(good_c3d(), 0, "\x64"); },
      Where::Byte, -1, "expected the parameter section header"},
     {"C3dParameterRecordPointsPastTheEnd", "take.c3d",
-     [] { return patched(good_c3d(), 512 + 4 + 2 + 5, "\x7f\x7f"); }, Where::Byte, -1, "past the end of the file"},
-    // Misaligned records read names out of binary data: printed as \xNN, one line, no NUL.
-    {"C3dParameterRecordMisaligned", "take.c3d", [] { return patched(good_c3d(), 512 + 4 + 2 + 5, "\x40\x00"); },
-     Where::Byte, -1, "^[ -~]*$"},
+     [] {
+       const std::string c3d = good_c3d();  // the first record's offset to the next one
+       return patched(c3d, 512 + 4 + 2 + static_cast<std::size_t>(std::abs(c3d[516])), "\xff\x7f");
+     },
+     Where::Byte, -1, "the next parameter would start at byte [0-9]+, past the end of the file"},
+    // A misaligned record reads its name out of binary data: printed as \xNN, one line, no NUL.
+    {"C3dParameterRecordMisaligned", "take.c3d", [] { return patched(good_c3d(), 512 + 4 + 2 + 5, "\x7f\x7f"); },
+     Where::Byte, -1, "^[ -~]*: parameter 3D frame rate\\\\x06\\\\x02FRAMES[ -~]* declares more elements"},
     {"C3dParameterDeclaresHugeDimensions", "take.c3d",
      [] {
        const std::string c3d = good_c3d();
@@ -257,7 +272,8 @@ const BadInput kBadFiles[] = {
      Where::Byte, -1, "unknown POINT:UNITS 'ft', expected mm, cm, m or in"},
 
     // TRC.
-    {"TrcZeroLength", "take.trc", [] { return std::string(); }, Where::Line, 1, "expected a TRC file"},
+    {"TrcZeroLength", "take.trc", [] { return std::string(); },
+     Where::Line, 1, "expected a TRC file"},
     {"TrcWrongMagic", "take.trc", [] { return good_c3d(); }, Where::Line, 1,
      "expected a TRC file starting with 'PathFileType'|invalid UTF-8"},
     {"TrcWrongMagicText", "take.trc", [] { return good_csv(); }, Where::Line, 1,
@@ -266,46 +282,60 @@ const BadInput kBadFiles[] = {
      "expected the five TRC header lines"},
     {"TrcHugeNumFrames", "take.trc", [] { return replaced(good_trc(), "\t4\t2\tmm", "\t4000000000000\t2\tmm"); },
      Where::Line, 3, "NumFrames is 4e\\+12 but the file has 10 lines"},
-    {"TrcFewerRowsThanNumFrames", "take.trc", [] { return first_lines(good_trc(), 7); }, Where::Line, -1,
+    {"TrcFewerRowsThanNumFrames", "take.trc", [] { return first_lines(good_trc(), 7); },
+     Where::Line, -1,
      "NumFrames"},
     {"TrcNumMarkersDisagrees", "take.trc", [] { return replaced(good_trc(), "\t4\t2\tmm", "\t4\t3\tmm"); },
      Where::Line, 4, "2 marker names, but NumMarkers is 3"},
-    {"TrcInfiniteCell", "take.trc", [] { return replaced(good_trc(), "\t31\t", "\tinf\t"); }, Where::Line, 10,
+    {"TrcInfiniteCell", "take.trc", [] { return replaced(good_trc(), "\t31\t", "\tinf\t"); },
+     Where::Line, 10,
      "column 4 \\(A\\): non-finite 'inf'"},
-    {"TrcGarbageCell", "take.trc", [] { return replaced(good_trc(), "\t31\t", "\t3x1\t"); }, Where::Line, 10,
+    {"TrcGarbageCell", "take.trc", [] { return replaced(good_trc(), "\t31\t", "\t3x1\t"); },
+     Where::Line, 10,
      "column 4 \\(A\\): not a number '3x1'"},
     {"TrcNulInACell", "take.trc", [] { return replaced(good_trc(), "\t31\t", std::string("\t3\0\t", 4)); },
      Where::Line, 10, "not a number '3\\\\x00'"},
-    {"TrcUnknownUnits", "take.trc", [] { return replaced(good_trc(), "\tmm\t", "\tft\t"); }, Where::Line, 3,
+    {"TrcUnknownUnits", "take.trc", [] { return replaced(good_trc(), "\tmm\t", "\tft\t"); },
+     Where::Line, 3,
      "unknown Units 'ft'"},
-    {"TrcDuplicateMarkers", "take.trc", [] { return replaced(good_trc(), "\tB\t", "\tA\t"); }, Where::Line, 4,
+    {"TrcDuplicateMarkers", "take.trc", [] { return replaced(good_trc(), "\tB\t", "\tA\t"); },
+     Where::Line, 4,
      "duplicate marker name 'A'"},
     // Regression (fuzzing): a NumFrames backed by blank lines only allocated NumFrames rows first.
     {"TrcBlankLinesBehindNumFrames", "take.trc",
      [] { return read_file(testing::fixture_path("io/regress/trc_blank_lines_behind_num_frames.trc").string()); },
      Where::Line, 60005, "0 rows of data, but NumFrames is 60000"},
-    {"TrcZeroDataRate", "take.trc", [] { return replaced(good_trc(), "\n100\t", "\n0\t"); }, Where::Line, 3,
+    {"TrcZeroDataRate", "take.trc", [] { return replaced(good_trc(), "\n100\t", "\n0\t"); },
+     Where::Line, 3,
      "DataRate must be positive"},
 
     // CSV.
-    {"CsvZeroLength", "take.csv", [] { return std::string(); }, Where::Line, 1, "expected a header line"},
-    {"CsvWrongMagic", "take.csv", [] { return good_c3d(); }, Where::Line, 1, ""},
-    {"CsvInfiniteCell", "take.csv", [] { return replaced(good_csv(), ",31,", ",-inf,"); }, Where::Line, 5, "column"},
-    {"CsvGarbageCell", "take.csv", [] { return replaced(good_csv(), ",31,", ",3..1,"); }, Where::Line, 5, "column.*3\\.\\.1"},
-    {"CsvShortRow", "take.csv", [] { return replaced(good_csv(), ",31,", ",31\n"); }, Where::Line, 5, ""},
-    {"CsvDuplicateMarker", "take.csv", [] { return replaced(good_csv(), "B_X", "A_X"); }, Where::Line, 1,
+    {"CsvZeroLength", "take.csv", [] { return std::string(); },
+     Where::Line, 1, "expected a header line"},
+    {"CsvWrongMagic", "take.csv", [] { return good_c3d(); }, Where::Line, 1, "invalid UTF-8"},
+    {"CsvInfiniteCell", "take.csv", [] { return replaced(good_csv(), ",31,", ",-inf,"); },
+     Where::Line, 5, "column"},
+    {"CsvGarbageCell", "take.csv", [] { return replaced(good_csv(), ",31,", ",3..1,"); },
+     Where::Line, 5, "column.*3\\.\\.1"},
+    {"CsvShortRow", "take.csv", [] { return replaced(good_csv(), ",31,", ",31\n"); },
+     Where::Line, 5, "4 cells, but the header has 8 columns"},
+    {"CsvDuplicateMarker", "take.csv", [] { return replaced(good_csv(), "B_X", "A_X"); },
+     Where::Line, 1,
      "A_X"},
-    {"CsvUnknownColumn", "take.csv", [] { return replaced(good_csv(), "B_X", "B_Q"); }, Where::Line, 1, "B_Q"},
+    {"CsvUnknownColumn", "take.csv", [] { return replaced(good_csv(), "B_X", "B_Q"); },
+     Where::Line, 1, "B_Q"},
 
     // TextGrid.
-    {"TextGridZeroLength", "take.TextGrid", [] { return std::string(); }, Where::Line, -1, ""},
-    {"TextGridWrongMagic", "take.TextGrid", [] { return good_csv(); }, Where::Line, -1, ""},
+    {"TextGridZeroLength", "take.TextGrid", [] { return std::string(); }, Where::Line, 1,
+     "expected File type = \"ooTextFile\" \\(a string\\), found the end of the file"},
+    {"TextGridWrongMagic", "take.TextGrid", [] { return good_csv(); },
+     Where::Line, -1, "expected a number, found"},
     {"TextGridTruncated", "take.TextGrid", [] { const auto t = good_textgrid(); return t.substr(0, t.size() / 2); },
-     Where::Line, -1, ""},
+     Where::Line, -1, "found the end of the file"},
     {"TextGridNanTime", "take.TextGrid", [] { return replaced(good_textgrid(), "xmax = 0.5", "xmax = nan"); },
-     Where::Line, -1, ""},
+     Where::Line, -1, "non-finite number 'nan'"},
     {"TextGridInfiniteTime", "take.TextGrid", [] { return replaced(good_textgrid(), "xmax = 0.5", "xmax = 1e999"); },
-     Where::Line, -1, ""},
+     Where::Line, -1, "expected a number, found '1e999'"},
     {"TextGridLatin1Label", "take.TextGrid", [] { return replaced(good_textgrid(), "\"b\"", "\"caf\xe9\""); },
      Where::Line, -1, "UTF-8"},
     // Malformed UTF-8 that a byte-pattern check alone lets through.
@@ -314,28 +344,39 @@ const BadInput kBadFiles[] = {
     {"TextGridUtf8Surrogate", "take.TextGrid", [] { return replaced(good_textgrid(), "\"b\"", "\"\xed\xa0\x80\""); },
      Where::Line, -1, "invalid UTF-8"},
     {"TextGridUtf8BeyondUnicode", "take.TextGrid",
-     [] { return replaced(good_textgrid(), "\"b\"", "\"\xf4\x90\x80\x80\""); }, Where::Line, -1, "invalid UTF-8"},
+     [] { return replaced(good_textgrid(), "\"b\"", "\"\xf4\x90\x80\x80\""); },
+     Where::Line, -1, "invalid UTF-8"},
     {"TextGridUtf16OddLength", "take.TextGrid", [] { return std::string("\xff\xfe" "F\0i\0l\0e", 9); },
      Where::Byte, 8, "UTF-16 text with an odd number of bytes"},
     {"TextGridOverlappingIntervals", "take.TextGrid",
-     [] { return replaced(good_textgrid(), "xmin = 0.5", "xmin = 0.4"); }, Where::Line, -1, ""},
+     [] { return replaced(good_textgrid(), "xmin = 0.5", "xmin = 0.4"); },
+     Where::Line, -1, "tier 'phones': interval 2 starts at 0.4, before the previous interval ends \\(0.5\\)"},
     {"TextGridHugeIntervalCount", "take.TextGrid",
      [] { return replaced(good_textgrid(), "intervals: size = 2", "intervals: size = 4000000000"); },
-     Where::Line, -1, ""},
+     Where::Line, -1, "expected the number of intervals or points \\(a count from 0 to [0-9]+\\), found 4000000000"},
 
     // .lab.
-    {"LabZeroLength", "take.lab", [] { return std::string(); }, Where::File, -1, "empty label file"},
-    {"LabUntimedTranscript", "take.lab", [] { return std::string("the quick brown fox\n"); }, Where::File, -1,
+    {"LabZeroLength", "take.lab", [] { return std::string(); },
+     Where::File, -1, "empty label file"},
+    {"LabUntimedTranscript", "take.lab", [] { return std::string("the quick brown fox\n"); },
+     Where::File, -1,
      "an untimed transcript .*not a timed label file"},
-    {"LabNanTime", "take.lab", [] { return std::string("0 1000 a\nnan 2000 b\n"); }, Where::Line, 2, ""},
-    {"LabInfiniteTime", "take.lab", [] { return std::string("0 1000 a\n1000 1e999 b\n"); }, Where::Line, 2, ""},
-    {"LabNegativeTime", "take.lab", [] { return std::string("-5000 1000 a\n1000 2000 b\n"); }, Where::Line, 1, ""},
-    {"LabOverlap", "take.lab", [] { return std::string("0 1000 a\n500 2000 b\n"); }, Where::Line, 2, ""},
-    {"LabGarbageTime", "take.lab", [] { return std::string("0 1000 a\n1000 2x00 b\n"); }, Where::Line, 2, ""},
+    {"LabNanTime", "take.lab", [] { return std::string("0 1000 a\nnan 2000 b\n"); },
+     Where::Line, 2, "start time 'nan' is not finite"},
+    {"LabInfiniteTime", "take.lab", [] { return std::string("0 1000 a\n1000 1e999 b\n"); },
+     Where::Line, 2, "end time '1e999' is not a number"},
+    {"LabNegativeTime", "take.lab", [] { return std::string("-5000 1000 a\n1000 2000 b\n"); },
+     Where::Line, 1, "start time -5000 is negative"},
+    {"LabOverlap", "take.lab", [] { return std::string("0 1000 a\n500 2000 b\n"); },
+     Where::Line, 2, "segment 'b' starts at 5e-05 s, before the previous one ends"},
+    {"LabGarbageTime", "take.lab", [] { return std::string("0 1000 a\n1000 2x00 b\n"); },
+     Where::Line, 2, "end time '2x00' is not a number"},
 
     // Model files.
-    {"ModelZeroLength", "model.json", [] { return std::string(); }, Where::Byte, -1, "not a JSON model file"},
-    {"ModelWrongMagic", "model.json", [] { return good_csv(); }, Where::Byte, -1, "not a JSON model file"},
+    {"ModelZeroLength", "model.json", [] { return std::string(); },
+     Where::Byte, -1, "not a JSON model file"},
+    {"ModelWrongMagic", "model.json", [] { return good_csv(); },
+     Where::Byte, -1, "not a JSON model file"},
     {"ModelTruncated", "model.json", [] { const auto m = model_text(); return m.substr(0, m.size() / 2); },
      Where::Byte, -1, "not a JSON model file"},
     {"ModelOfAnotherFormat", "model.json", [] { return model_text([](auto& j) { j["format"] = "fetrans-corpus"; }); },
@@ -346,19 +387,20 @@ const BadInput kBadFiles[] = {
      Where::Named, -1, "'version' must be an integer"},
     {"ModelWithoutItsModel", "model.json", [] { return model_text([](auto& j) { j.erase("model"); }); },
      Where::Named, -1, "model"},
-    {"ModelMatrixWithHugeDeclaredRows", "model.json",
-     [] { return model_text([](auto& j) { (*first_matrix(j))["rows"] = 4000000000000; }); }, Where::Named, -1,
-     "values for a 4000000000000 x [0-9]+ matrix|checksum"},
-    {"ModelMatrixMissingAValue", "model.json",
-     [] { return model_text([](auto& j) { (*first_matrix(j))["data"].erase(0); }); }, Where::Named, -1, ""},
-    {"ModelPcaEditedByHand", "model.json",
-     [] {
-       return model_text([](auto& j) { j["input_pipeline"]["stages"][2]["params"]["n_components"] = 3; });
-     },
-     Where::Named, -1, ""},
+    {"ModelEditedByHand", "model.json", [] { return model_text([](auto& j) { j["to"] = "sad"; }); },
+     Where::File, -1, "checksum mismatch: edited by hand or corrupt"},
+    // Version 1 files predate the checksum: what they hold is validated.
+    {"ModelV1MatrixWithHugeDeclaredRows", "model.json",
+     [] { return model_text([](auto& j) { version_1(j); (*first_matrix(j))["rows"] = 4000000000000; }); },
+     Where::Named, -1, "values for a 4000000000000 x [0-9]+ matrix"},
+    {"ModelV1MatrixMissingAValue", "model.json",
+     [] { return model_text([](auto& j) { version_1(j); (*first_matrix(j))["data"].erase(0); }); },
+     Where::Named, -1,
+     "[0-9]+ values for a [0-9]+ x [0-9]+ matrix"},
 
     // Corpus manifests.
-    {"CorpusZeroLength", "corpus.json", [] { return std::string(); }, Where::Line, 1, "invalid JSON"},
+    {"CorpusZeroLength", "corpus.json", [] { return std::string(); },
+     Where::Line, 1, "invalid JSON"},
     {"CorpusOfAnotherFormat", "corpus.json", [] { return std::string(R"({"format": "fetrans-model"})"); },
      Where::Named, -1, "format"},
 };
