@@ -40,6 +40,14 @@ inline constexpr std::uint64_t mix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+/// The 64-bit stream identifier folded from a stream's identifiers (RandomStream's, and the
+/// rows' of model/row_draws.hpp, which must name the same streams).
+inline std::uint64_t stream_id(std::initializer_list<std::uint64_t> ids) {
+  std::uint64_t stream = 0x5EEDull;
+  for (std::uint64_t id : ids) stream = mix64(stream ^ mix64(id));
+  return stream;
+}
+
 /// A reproducible stream of random numbers, keyed by (seed, identifiers). Satisfies
 /// UniformRandomBitGenerator, so it also works with <random> distributions, but prefer its own
 /// uniform()/normal(): the standard distributions differ between standard libraries.
@@ -51,11 +59,8 @@ class RandomStream {
   /// @param ids   identifiers of this stream, e.g. {epoch, batch, case}; they are folded into
   ///              64 bits, so distinct tuples collide with probability about 2^-64
   RandomStream(std::uint64_t seed, std::initializer_list<std::uint64_t> ids = {})
-      : key_{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)} {
-    std::uint64_t stream = 0x5EEDull;
-    for (std::uint64_t id : ids) stream = mix64(stream ^ mix64(id));
-    stream_ = stream;
-  }
+      : key_{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)},
+        stream_(stream_id(ids)) {}
 
   static constexpr result_type min() { return 0; }
   static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }

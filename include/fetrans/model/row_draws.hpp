@@ -18,13 +18,6 @@
 
 namespace fetrans {
 
-/// The 64-bit stream identifier RandomStream folds from its identifiers.
-inline std::uint64_t stream_id(std::initializer_list<std::uint64_t> ids) {
-  std::uint64_t stream = 0x5EEDull;
-  for (std::uint64_t id : ids) stream = mix64(stream ^ mix64(id));
-  return stream;
-}
-
 /// Philox4x32-10 words for `rows` rows of `blocks` blocks each: out[(4b + q)·rows + i] is word
 /// q of block b of row i's draw `draw` (column-major, rows × 4·blocks).
 void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Index blocks,
