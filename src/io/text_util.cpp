@@ -180,20 +180,25 @@ std::vector<std::string_view> split_fields(std::string_view line, char delimiter
   return fields;
 }
 
-ParseError printable(const ParseError& e, bool ascii_only) {
+std::string printable(std::string_view text, bool ascii_only) {
   static const char* hex = "0123456789abcdef";
-  std::string detail;
-  detail.reserve(e.detail().size());
-  for (const char ch : e.detail()) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
     if (c < 0x20 || c == 0x7f || (ascii_only && c >= 0x80)) {
-      detail += "\\x";
-      detail += hex[c >> 4];
-      detail += hex[c & 15];
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
     } else {
-      detail += ch;
+      out += ch;
     }
   }
+  return out;
+}
+
+ParseError printable(const ParseError& e, bool ascii_only) {
+  const std::string detail = printable(e.detail(), ascii_only);
   if (e.line()) return ParseError(e.file(), ParseError::Line{*e.line()}, detail);
   if (e.byte_offset()) return ParseError(e.file(), ParseError::ByteOffset{*e.byte_offset()}, detail);
   return ParseError(e.file(), detail);

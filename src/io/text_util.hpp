@@ -41,6 +41,10 @@ void append_double(std::string& out, double value);
 /// lines when delimiter is ' ', which also splits on tabs and collapses runs).
 std::vector<std::string_view> split_fields(std::string_view line, char delimiter);
 
+/// `text` with control characters (and with `ascii_only` every byte from 0x80) as \xNN, for
+/// quoting file content in a one-line message.
+std::string printable(std::string_view text, bool ascii_only = false);
+
 /// `e` with the file content its message quotes made printable: control characters (a NUL or a
 /// line break in a marker name would cut or split the one-line message) as \xNN, and with
 /// `ascii_only` (binary formats, whose names need not be UTF-8) every byte from 0x80 too.

@@ -344,13 +344,16 @@ PhonemeTrack phone_tier(const std::vector<LabelTier>& tiers, const std::string& 
   }
   if (!found) {
     std::string names;
-    for (const auto& tier : tiers) names += (names.empty() ? "'" : ", '") + tier.name + "'";
+    // Tier names come from the file: a line break in one must not split the message.
+    for (const auto& tier : tiers)
+      names += (names.empty() ? "'" : ", '") + text_detail::printable(tier.name) + "'";
     throw InvalidArgument(source + ": no " +
                           (speaker.empty() ? std::string("'phones'") : "'" + speaker + " - phones'") +
                           " tier (tiers: " + (names.empty() ? "none" : names) + ")");
   }
   if (found->is_point_tier)
-    throw InvalidArgument(source + ": tier '" + found->name + "' is a point tier, expected intervals");
+    throw InvalidArgument(source + ": tier '" + text_detail::printable(found->name) +
+                          "' is a point tier, expected intervals");
   PhonemeTrack track;
   track.intervals = found->intervals;
   track.source = source + " (tier " + found->name + ")";

@@ -351,6 +351,13 @@ const BadInput kBadFiles[] = {
     {"TextGridOverlappingIntervals", "take.TextGrid",
      [] { return replaced(good_textgrid(), "xmin = 0.5", "xmin = 0.4"); },
      Where::Line, -1, "tier 'phones': interval 2 starts at 0.4, before the previous interval ends \\(0.5\\)"},
+    // Regression (fuzzing): a tier name with a line break split the "no phones tier" message.
+    {"TextGridTierNameWithALineBreak", "take.TextGrid",
+     [] { return format_textgrid({{"words\nof it", false, {{0, 1, "x"}}}}, 0, 1); }, Where::Named, -1,
+     "no 'phones' tier \\(tiers: 'words\\\\x0aof it'\\)"},
+    {"TextGridFuzzedTierNames", "take.TextGrid",
+     [] { return read_file(testing::fixture_path("io/regress/textgrid_tier_name_with_line_break.TextGrid").string()); },
+     Where::Named, -1, "no 'phones' tier \\(tiers: '[ -~]*'\\)$"},
     {"TextGridHugeIntervalCount", "take.TextGrid",
      [] { return replaced(good_textgrid(), "intervals: size = 2", "intervals: size = 4000000000"); },
      Where::Line, -1, "expected the number of intervals or points \\(a count from 0 to [0-9]+\\), found 4000000000"},
