@@ -40,15 +40,18 @@ if(FETRANS_BUILD_CLI)
   add_subdirectory(cli)
 endif()
 
-# An outside project builds against the installed package with find_package(fetrans).
-add_test(NAME install.find_package_consumer
-         COMMAND "${CMAKE_COMMAND}"
-                 -DFETRANS_BUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
-                 -DGENERATOR=${CMAKE_GENERATOR}
-                 -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake")
-set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 300)
+# An outside project builds against the installed package with find_package(fetrans) (only where
+# the install rules exist).
+if(FETRANS_INSTALL)
+  add_test(NAME install.find_package_consumer
+           COMMAND "${CMAKE_COMMAND}"
+                   -DFETRANS_BUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                   -DGENERATOR=${CMAKE_GENERATOR}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake")
+  set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 300)
+endif()
 
 # A missing dependency stops configuration with one line naming the package to install.
 add_test(NAME cmake.missing_dependency_is_named
