@@ -58,6 +58,13 @@ std::string error_of(F&& f) {
   return "<no error>";
 }
 
+/// How many times `what` occurs in `text` (overlapping occurrences counted).
+inline std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 /// A rows × cols matrix of independent N(0, scale²) draws from `rng`.
 template <class Scalar = double>
 Matrix<Scalar> normal_matrix(Index rows, Index cols, RandomStream& rng, double scale = 1.0) {

@@ -8,11 +8,7 @@
 namespace fetrans {
 namespace {
 
-std::size_t count_of(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using testing::count_of;
 
 // Two models, three splits, the clean condition and one noisy one; cell values encode where
 // they are: 10·condition + model + split/10.

@@ -16,11 +16,7 @@
 namespace fetrans {
 namespace {
 
-std::size_t count_of(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using testing::count_of;
 
 // The JSON the page carries, read back as the page's script reads it.
 nlohmann::json page_data(const std::string& html) {
