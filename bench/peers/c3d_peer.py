@@ -10,19 +10,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import time
 
 import numpy as np
 
-
-def median_ms(fn, repeats):
-    fn()
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return 1e3 * float(np.median(times))
+from timing import median_seconds
 
 
 def main():
@@ -49,13 +40,14 @@ def main():
         c.write(path)
 
     figures = [{"name": f"c3d_write_{args.markers}x{args.frames}", "peer": "ezc3d", "unit": "ms",
-                "value": median_ms(write, args.repeats)},
+                "value": 1e3 * median_seconds(write, args.repeats, warmup=True)},
                {"name": f"c3d_read_{args.markers}x{args.frames}", "peer": "ezc3d", "unit": "ms",
-                "value": median_ms(lambda: ezc3d.c3d(path), args.repeats)}]
+                "value": 1e3 * median_seconds(lambda: ezc3d.c3d(path), args.repeats, warmup=True)}]
     if args.fetrans_file:
         figures.append({"name": f"c3d_read_{args.markers}x{args.frames}",
                         "peer": "ezc3d (fetrans's file)", "unit": "ms",
-                        "value": median_ms(lambda: ezc3d.c3d(args.fetrans_file), args.repeats)})
+                        "value": 1e3 * median_seconds(lambda: ezc3d.c3d(args.fetrans_file), args.repeats,
+                                                            warmup=True)})
     print(json.dumps({"peer": "ezc3d", "ezc3d": getattr(ezc3d, "__version__", "unknown"),
                       "figures": figures}))
 

@@ -10,23 +10,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import time
 
 import numpy as np
+
+from timing import median_seconds
 
 
 def random_walk(frames, dims, rng):
     return np.cumsum(0.1 * rng.standard_normal((frames, dims)), axis=0)
-
-
-def median_ms(fn, repeats):
-    fn()  # warm-up (numba compiles here)
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return 1e3 * float(np.median(times))
 
 
 def main():
@@ -48,14 +39,14 @@ def main():
             radius = int(round(band * max(n, m))) if band else None
             suffix = f"dtw_{n}x{m}_" + ("band10" if band else "full")
             figures.append({"name": suffix, "peer": "dtaidistance (cost only)", "unit": "ms",
-                            "value": median_ms(lambda: dtw_ndim.distance_fast(x, y, window=radius),
-                                               repeats)})
+                            "value": 1e3 * median_seconds(lambda: dtw_ndim.distance_fast(x, y, window=radius),
+                                               repeats, warmup=True)})
             figures.append({"name": suffix, "peer": "dtaidistance (path)", "unit": "ms",
-                            "value": median_ms(lambda: dtw_ndim.warping_path(
-                                x, y, window=radius, use_c=True), repeats)})
+                            "value": 1e3 * median_seconds(lambda: dtw_ndim.warping_path(
+                                x, y, window=radius, use_c=True), repeats, warmup=True)})
             kw = {"global_constraint": "sakoe_chiba", "sakoe_chiba_radius": radius} if band else {}
             figures.append({"name": suffix, "peer": "tslearn (path)", "unit": "ms",
-                            "value": median_ms(lambda: dtw_path(x, y, **kw), repeats)})
+                            "value": 1e3 * median_seconds(lambda: dtw_path(x, y, **kw), repeats, warmup=True)})
     print(json.dumps({"peer": "dtw", "dtaidistance": dtaidistance.__version__,
                       "tslearn": tslearn.__version__, "figures": figures}))
 

@@ -13,6 +13,8 @@ import time
 
 import numpy as np
 
+from timing import median_seconds
+
 
 def sigmoid(x):
     # Stable for large |x|: exp never overflows.
@@ -112,18 +114,6 @@ class Iotrbm:
         return O
 
 
-CLOCK = time.perf_counter
-
-
-def median_seconds(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = CLOCK()
-        fn()
-        times.append(CLOCK() - t0)
-    return float(np.median(times))
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--hidden", type=int, nargs="+", default=[3, 100, 200])
@@ -141,8 +131,7 @@ def main():
     ap.add_argument("--clock", default="wall", choices=["wall", "cpu"],
                     help="cpu: time by the process's CPU time (on a machine shared with other jobs)")
     args = ap.parse_args()
-    global CLOCK
-    CLOCK = time.process_time if args.clock == "cpu" else time.perf_counter
+    clock = time.process_time if args.clock == "cpu" else time.perf_counter
 
     dtype = np.dtype(args.dtype)
     N, M, nd = 4, 6, args.dims
@@ -157,19 +146,19 @@ def main():
             def train():
                 for _ in range(args.batches):
                     model.cd_step(O, Xo, Xs, k, rng)
-            sec = median_seconds(train, args.repeats)
+            sec = median_seconds(train, args.repeats, clock)
             figures.append({"name": f"cd{k}_train_h{nh}", "unit": "frames/s",
                             "value": args.batch * args.batches / sec})
         if args.gen_hidden is not None and nh not in args.gen_hidden:
             continue
         S = rng.standard_normal((args.gen_frames, nd)).astype(dtype)
-        sec = median_seconds(lambda: model.generate(S, S[:M], M, N, rng), max(1, args.repeats // 2))
+        sec = median_seconds(lambda: model.generate(S, S[:M], M, N, rng), max(1, args.repeats // 2), clock)
         figures.append({"name": f"generate_h{nh}", "unit": "frames/s",
                         "value": (args.gen_frames - M) / sec})
         B, T = args.gen_batch, args.gen_batch_frames
         SB = rng.standard_normal((B, T, nd)).astype(dtype)
         sec = median_seconds(lambda: model.generate_batch(SB, SB[:, :M], M, N, rng),
-                             max(1, args.repeats // 2))
+                             max(1, args.repeats // 2), clock)
         figures.append({"name": f"generate_batched{B}_h{nh}", "unit": "frames/s",
                         "value": B * (T - M) / sec})
     print(json.dumps({"peer": "numpy", "numpy": np.__version__, "dtype": args.dtype,
