@@ -17,14 +17,6 @@ namespace {
 
 using fetrans::testing::test_seed;
 
-template <class Scalar>
-Matrix<Scalar> random_matrix(Index rows, Index cols, double scale, RandomStream& rng) {
-  Matrix<Scalar> m(rows, cols);
-  for (Index c = 0; c < cols; ++c)
-    for (Index r = 0; r < rows; ++r) m(r, c) = static_cast<Scalar>(scale * rng.normal());
-  return m;
-}
-
 IotrbmParams small_params(int nh, int n, int m) {
   IotrbmParams p;
   p.hidden_units = nh;
@@ -36,9 +28,9 @@ IotrbmParams small_params(int nh, int n, int m) {
 /// Smooth unit-variance inputs: s_t = 0.9 s_{t-1} + sqrt(1 - 0.81) ε_t.
 MatrixXd smooth_inputs(Index frames, Index dims, RandomStream& rng) {
   MatrixXd s(frames, dims);
-  s.row(0) = random_matrix<double>(1, dims, 1.0, rng);
+  s.row(0) = testing::normal_matrix<double>(1, dims, rng, 1.0);
   for (Index t = 1; t < frames; ++t)
-    s.row(t) = 0.9 * s.row(t - 1) + random_matrix<double>(1, dims, std::sqrt(0.19), rng);
+    s.row(t) = 0.9 * s.row(t - 1) + testing::normal_matrix<double>(1, dims, rng, std::sqrt(0.19));
   return s;
 }
 
@@ -46,11 +38,11 @@ MatrixXd smooth_inputs(Index frames, Index dims, RandomStream& rng) {
 Iotrbm<double> make_teacher(std::uint64_t seed) {
   Iotrbm<double> t(small_params(3, 2, 2), 2, 2);
   RandomStream rng(seed, {11});
-  t.W() = random_matrix<double>(2, 3, 3.0, rng);
-  t.directed() = random_matrix<double>(5, t.history_dims(), 0.25, rng);
+  t.W() = testing::normal_matrix<double>(2, 3, rng, 3.0);
+  t.directed() = testing::normal_matrix<double>(5, t.history_dims(), rng, 0.25);
   t.D() *= 3.0;
   t.Q() *= 3.0;
-  t.biases() = random_matrix<double>(5, 1, 0.5, rng);
+  t.biases() = testing::normal_matrix<double>(5, 1, rng, 0.5);
   return t;
 }
 
@@ -61,7 +53,7 @@ SequenceSet<double> teacher_sequences(const Iotrbm<double>& teacher, Index count
   RandomStream rng(test_seed(), {12, stream});
   for (Index n = 0; n < count; ++n) {
     const MatrixXd s = smooth_inputs(frames, 2, rng);
-    MatrixXd o = random_matrix<double>(frames, 2, 1.0, rng);
+    MatrixXd o = testing::normal_matrix<double>(frames, 2, rng, 1.0);
     for (Index t = 2; t < frames; ++t) {
       RowVectorXd x(teacher.history_dims());
       write_history_row<double>(o, s, t, 2, 2, x);

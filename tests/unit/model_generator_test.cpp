@@ -13,13 +13,6 @@ namespace {
 
 using fetrans::testing::test_seed;
 
-MatrixXd random_matrix(Index rows, Index cols, double scale, RandomStream& rng) {
-  MatrixXd m(rows, cols);
-  for (Index c = 0; c < cols; ++c)
-    for (Index r = 0; r < rows; ++r) m(r, c) = scale * rng.normal();
-  return m;
-}
-
 Iotrbm<double> random_model(Index ns, Index no, int nh, int n, int m, std::uint64_t seed) {
   IotrbmParams p;
   p.hidden_units = nh;
@@ -27,9 +20,9 @@ Iotrbm<double> random_model(Index ns, Index no, int nh, int n, int m, std::uint6
   p.output_order = m;
   Iotrbm<double> model(p, ns, no);
   RandomStream rng(seed, {31});
-  model.W() = random_matrix(no, nh, 1.0, rng);
-  model.directed() = random_matrix(no + nh, model.history_dims(), 0.2, rng);
-  model.biases() = random_matrix(no + nh, 1, 0.3, rng);
+  model.W() = testing::normal_matrix(no, nh, rng, 1.0);
+  model.directed() = testing::normal_matrix(no + nh, model.history_dims(), rng, 0.2);
+  model.biases() = testing::normal_matrix(no + nh, 1, rng, 0.3);
   return model;
 }
 
@@ -37,7 +30,8 @@ SequenceSet<double> random_sequences(Index ns, Index no, std::vector<Index> leng
                                      std::uint64_t stream) {
   SequenceSet<double> set(ns, no);
   RandomStream rng(test_seed(), {32, stream});
-  for (Index frames : lengths) set.add(random_matrix(frames, ns, 1.0, rng), random_matrix(frames, no, 1.0, rng));
+  for (Index frames : lengths)
+    set.add(testing::normal_matrix(frames, ns, rng), testing::normal_matrix(frames, no, rng));
   return set;
 }
 

@@ -17,14 +17,6 @@ namespace {
 using fetrans::testing::test_seed;
 
 template <class Scalar>
-Matrix<Scalar> random_matrix(Index rows, Index cols, double scale, RandomStream& rng) {
-  Matrix<Scalar> m(rows, cols);
-  for (Index c = 0; c < cols; ++c)
-    for (Index r = 0; r < rows; ++r) m(r, c) = static_cast<Scalar>(scale * rng.normal());
-  return m;
-}
-
-template <class Scalar>
 Iotrbm<Scalar> random_model(Index ns, Index no, int nh, int n, int m, std::uint64_t seed) {
   IotrbmParams p;
   p.hidden_units = nh;
@@ -32,9 +24,9 @@ Iotrbm<Scalar> random_model(Index ns, Index no, int nh, int n, int m, std::uint6
   p.output_order = m;
   Iotrbm<Scalar> model(p, ns, no);
   RandomStream rng(seed, {1});
-  model.W() = random_matrix<Scalar>(no, nh, 0.8, rng);
-  model.directed() = random_matrix<Scalar>(no + nh, model.history_dims(), 0.3, rng);
-  model.biases() = random_matrix<Scalar>(no + nh, 1, 0.5, rng);
+  model.W() = testing::normal_matrix<Scalar>(no, nh, rng, 0.8);
+  model.directed() = testing::normal_matrix<Scalar>(no + nh, model.history_dims(), rng, 0.3);
+  model.biases() = testing::normal_matrix<Scalar>(no + nh, 1, rng, 0.5);
   return model;
 }
 
@@ -59,8 +51,8 @@ TEST(Iotrbm, ShapesOfTheNamedBlocks) {
 TEST(Iotrbm, DynamicBiasesAndConditionalsFollowTheEquations) {
   const auto model = random_model<double>(2, 3, 4, 2, 2, test_seed());
   RandomStream rng(test_seed(), {2});
-  const MatrixXd X = random_matrix<double>(5, model.history_dims(), 1.0, rng);
-  const MatrixXd O = random_matrix<double>(5, 3, 1.0, rng);
+  const MatrixXd X = testing::normal_matrix<double>(5, model.history_dims(), rng, 1.0);
+  const MatrixXd O = testing::normal_matrix<double>(5, 3, rng, 1.0);
   const MatrixXd hat = model.dynamic_biases(X);
   const MatrixXd Xo = X.leftCols(6), Xs = X.rightCols(4);
   // eqs. (8), (9) written with the named blocks; 1e-12: a few dozen roundings.
@@ -99,8 +91,8 @@ TEST(Iotrbm, FreeEnergyGradientMatchesFiniteDifferences) {
   for (Index ns : {Index{2}, Index{0}}) {
     auto model = random_model<double>(ns, 3, 4, 2, 2, test_seed() + ns);
     RandomStream rng(test_seed(), {3, static_cast<std::uint64_t>(ns)});
-    const MatrixXd X = random_matrix<double>(6, model.history_dims(), 1.0, rng);
-    const MatrixXd O = random_matrix<double>(6, 3, 1.0, rng);
+    const MatrixXd X = testing::normal_matrix<double>(6, model.history_dims(), rng, 1.0);
+    const MatrixXd O = testing::normal_matrix<double>(6, 3, rng, 1.0);
     const auto g = model.free_energy_gradient(O, X);
     const Index no = 3, nh = 4, mo = 6, ni = 2 * ns;
     const double h = 1e-5;
@@ -135,7 +127,7 @@ TEST(Iotrbm, FreeEnergyGradientMatchesFiniteDifferences) {
 TEST(Iotrbm, ExactLikelihoodIsANormalisedDensity) {
   const auto model = random_model<double>(1, 1, 5, 2, 2, test_seed());
   RandomStream rng(test_seed(), {4});
-  const MatrixXd x = random_matrix<double>(1, model.history_dims(), 1.0, rng);
+  const MatrixXd x = testing::normal_matrix<double>(1, model.history_dims(), rng, 1.0);
   const Index points = 50001;
   MatrixXd O(points, 1);
   for (Index i = 0; i < points; ++i) O(i, 0) = -25.0 + 1e-3 * static_cast<double>(i);
@@ -150,8 +142,8 @@ TEST(Iotrbm, ExactLikelihoodWithoutHiddenCouplingIsGaussian) {
   auto model = random_model<double>(2, 3, 3, 2, 2, test_seed());
   model.W().setZero();
   RandomStream rng(test_seed(), {5});
-  const MatrixXd X = random_matrix<double>(4, model.history_dims(), 1.0, rng);
-  const MatrixXd O = random_matrix<double>(4, 3, 1.0, rng);
+  const MatrixXd X = testing::normal_matrix<double>(4, model.history_dims(), rng, 1.0);
+  const MatrixXd O = testing::normal_matrix<double>(4, 3, rng, 1.0);
   const MatrixXd chat = model.dynamic_biases(X).leftCols(3);
   const VectorXd expected =
       -0.5 * (O - chat).rowwise().squaredNorm().array() - 1.5 * std::log(2 * M_PI);
@@ -164,7 +156,7 @@ TEST(Iotrbm, ExactLikelihoodWithoutHiddenCouplingIsGaussian) {
 TEST(Iotrbm, ExactSamplesHaveTheDensitysMean) {
   const auto model = random_model<double>(1, 1, 3, 1, 1, test_seed());
   RandomStream rng(test_seed(), {6});
-  const MatrixXd x = random_matrix<double>(1, model.history_dims(), 1.0, rng);
+  const MatrixXd x = testing::normal_matrix<double>(1, model.history_dims(), rng, 1.0);
   const Index points = 20001;
   MatrixXd O(points, 1);
   for (Index i = 0; i < points; ++i) O(i, 0) = -20.0 + 2e-3 * static_cast<double>(i);
