@@ -125,7 +125,7 @@ void refill_with_trbm(MotionClip& clip, const MatrixXd& original, const std::vec
       // Frame by frame through the gap and one frame past it (for the drift correction).
       RowVectorXd predicted_after;
       for (Index t = gap.first; t <= gap.last + 1; ++t) {
-        write_history_row<double>(Z, none, t, 1, kTrbmOrder, x);
+        write_history_row(Z, none, t, 1, kTrbmOrder, x);
         const MatrixXd hat = model.dynamic_biases(x);
         RowVectorXd v = Z.row(t);
         v.head(d) = Z.row(t - 1).head(d);

@@ -56,7 +56,7 @@ SequenceSet<double> teacher_sequences(const Iotrbm<double>& teacher, Index count
     MatrixXd o = testing::normal_matrix<double>(frames, 2, rng, 1.0);
     for (Index t = 2; t < frames; ++t) {
       RowVectorXd x(teacher.history_dims());
-      write_history_row<double>(o, s, t, 2, 2, x);
+      write_history_row(o, s, t, 2, 2, x);
       std::vector<RandomStream> one{RandomStream(test_seed(), {13, stream, static_cast<std::uint64_t>(n),
                                                                static_cast<std::uint64_t>(t)})};
       o.row(t) = teacher.sample_exact(x, one);
@@ -97,13 +97,14 @@ TEST(CdTrainer, ChunkStatisticsAreTheFreeEnergyGradientDifference) {
     p.cd_steps = k;
     detail::CdChunk<double> ws;
     ws.grad = IotrbmGradient<double>::zeros(2, 3, teacher.history_dims());
-    detail::cd_chunk(teacher, p, data, frames.data() + 3, 20, 0, 0, 0, ws);
+    detail::cd_chunk(teacher, p, FrameTable<double>(data), frames.data() + 3, 20, 0, 0, 0, ws);
     const auto pos = teacher.free_energy_gradient(ws.O, ws.X);
     const auto neg = teacher.free_energy_gradient(ws.o_neg, ws.X);
     EXPECT_EIGEN_NEAR(ws.grad.W, MatrixXd(neg.W - pos.W), 1e-10);
     EXPECT_EIGEN_NEAR(ws.grad.A, MatrixXd(neg.A - pos.A), 1e-10);
     EXPECT_EIGEN_NEAR(ws.grad.b, VectorXd(neg.b - pos.b), 1e-10);
-    // The history carries the noise; the clean targets do not.
+    // The history carries the noise; the clean targets do not. (And the FrameTable the chunk
+    // gathers from holds the same numbers as the SequenceSet.)
     MatrixXd O, X;
     gather_frames(data, frames.data() + 3, 20, 2, 2, O, X);
     EXPECT_EQ(ws.O, O);

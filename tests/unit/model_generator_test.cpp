@@ -147,7 +147,7 @@ TEST(Generator, ZeroWGeneratesLikeTheArBaseline) {
   MatrixXd ar = data.output(1);
   RowVectorXd x(model.history_dims());
   for (Index t = 3; t < 50; ++t) {
-    write_history_row<double>(ar, data.input(1), t, 2, 3, x);
+    write_history_row(ar, data.input(1), t, 2, 3, x);
     ar.row(t) = fit.predict(x);
   }
   EXPECT_EIGEN_NEAR(generated, ar, 1e-10);

@@ -71,7 +71,7 @@ MatrixXd autoregressive_rollout(const Eigen::Ref<const MatrixXd>& input,
   const MatrixXd inputs = input;
   RowVectorXd row(history_dims(input.cols(), no, input_order, output_order));
   for (Index t = k; t < T; ++t) {
-    write_history_row<double>(output, inputs, t, input_order, output_order, row);
+    write_history_row(output, inputs, t, input_order, output_order, row);
     output.row(t) = next_frame(row);
   }
   return output;

@@ -1,6 +1,7 @@
 #pragma once
 /// @file types.hpp
-/// Scalar and matrix aliases. One row per frame everywhere, column-major storage.
+/// Scalar and matrix aliases. One row per frame everywhere, column-major storage except where a
+/// hot loop reads whole frames (RowMajorMatrix).
 
 #include <Eigen/Dense>
 #include <cstdint>
@@ -11,6 +12,9 @@ using Index = Eigen::Index;
 
 template <class Scalar>
 using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+/// A frame's values side by side in memory: for code that reads or writes whole frames at a time.
+template <class Scalar>
+using RowMajorMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 template <class Scalar>
 using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 template <class Scalar>

@@ -3,6 +3,7 @@
 /// Bodies of cd_trainer.hpp's templates.
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -21,39 +22,50 @@ namespace detail {
 /// Stream tags: the first identifier of every RandomStream the trainer opens.
 enum CdStreamTag : std::uint64_t { kCdInit = 1, kCdSplit = 2, kCdShuffle = 3, kCdRow = 4 };
 
-/// Calls body(i) for i in [0, count) on `threads` threads (static schedule), rethrowing the first
-/// exception after the loop. Even a one-thread run happens inside a parallel region whose
+/// Calls first(i) for i in [0, count1), then, once every call has returned, second(j) for j in
+/// [0, count2): both on `threads` threads (static schedules) inside one parallel region, so that
+/// a minibatch costs one fork and one barrier. Once a call throws, the calls not yet started are
+/// skipped, and the first exception is rethrown after the region. Even a one-thread run happens inside a parallel region whose
 /// nthreads-var is 1: Eigen would otherwise split a chunk's products over all cores when
 /// threads == 1 but not inside a team, and its GEMM partition, hence its rounding, would then
 /// depend on the thread count.
-template <class Body>
-void for_each_chunk(Index count, int threads, Body&& body) {
+template <class First, class Second>
+void two_phases(int threads, Index count1, First&& first, Index count2, Second&& second) {
 #if defined(_OPENMP)
   std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  auto guarded = [&](auto& body, Index i) {
+    if (failed.load(std::memory_order_relaxed)) return;
+    try {
+      body(i);
+    } catch (...) {
+#pragma omp critical(fetrans_two_phases)
+      if (!error) error = std::current_exception();
+      failed.store(true, std::memory_order_relaxed);
+    }
+  };
 #pragma omp parallel num_threads(threads)
   {
     omp_set_num_threads(1);
 #pragma omp for schedule(static)
-    for (Index i = 0; i < count; ++i) {
-      try {
-        body(i);
-      } catch (...) {
-#pragma omp critical(fetrans_for_each_chunk)
-        if (!error) error = std::current_exception();
-      }
-    }
+    for (Index i = 0; i < count1; ++i) guarded(first, i);
+    // (the implicit barrier of this loop orders the phases)
+#pragma omp for schedule(static)
+    for (Index j = 0; j < count2; ++j) guarded(second, j);
   }
   if (error) std::rethrow_exception(error);
 #else
   (void)threads;
-  for (Index i = 0; i < count; ++i) body(i);
+  for (Index i = 0; i < count1; ++i) first(i);
+  for (Index j = 0; j < count2; ++j) second(j);
 #endif
 }
 
 /// Everything one chunk of a minibatch needs, allocated once per training run.
 template <class Scalar>
 struct CdChunk {
-  Matrix<Scalar> O, X, hat, h_pos, h_sample, o_neg, h_neg, delta;
+  RowMajorMatrix<Scalar> O, X;  // gathered frame by frame
+  Matrix<Scalar> hat, h_pos, h_sample, o_neg, h_neg, delta;
   RowDraws draws;  // row i: stream (seed, {kCdRow, epoch, batch, row}); draw 0 the history
                    // noise, draw 1 the positive phase's hidden sample, draw s + 1 step s's
   IotrbmGradient<Scalar> grad;
@@ -64,7 +76,7 @@ struct CdChunk {
 /// statistics in chunk.grad and Σ‖O − O⁻‖² in chunk.squared_error.
 /// @param first_row  the chunk's first row in the minibatch (keys the rows' random streams)
 template <class Scalar>
-void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const SequenceSet<Scalar>& data,
+void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const FrameTable<Scalar>& data,
               const FrameIndex* frames, Index count, std::uint64_t epoch, std::uint64_t batch,
               Index first_row, CdChunk<Scalar>& ws) {
   const Index no = model.output_dims(), nh = model.hidden_units();
@@ -80,8 +92,8 @@ void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const Sequenc
   if (params.history_noise > 0) ws.draws.add_normal(ws.X, noisy_cols, params.history_noise, 0);
   // 2. [Ĉ | D̂] = [c | d] + X Aᵀ.
   ws.hat.resize(count, no + nh);
-  ws.hat.noalias() = ws.X * model.directed().transpose();
-  ws.hat.rowwise() += model.biases().transpose();
+  ws.hat.rowwise() = model.biases().transpose();
+  ws.hat.noalias() += ws.X * model.directed().transpose();
   const auto chat = ws.hat.leftCols(no);
   const auto dhat = ws.hat.rightCols(nh);
   // 3. Positive phase.
@@ -113,11 +125,12 @@ void cd_chunk(const Iotrbm<Scalar>& model, const CdParams& params, const Sequenc
 /// RMS over frames and dimensions of the one-step, teacher-forced, mean-field prediction:
 /// v = o_{t-1} (ĉ when M = 0), then `steps` times p = sigmoid(d̂ + Wᵀv), v = ĉ + W p.
 template <class Scalar>
-double validation_rms(const Iotrbm<Scalar>& model, const SequenceSet<Scalar>& data,
+double validation_rms(const Iotrbm<Scalar>& model, const FrameTable<Scalar>& data,
                       const std::vector<FrameIndex>& frames, int steps) {
   const Index no = model.output_dims(), nh = model.hidden_units();
   constexpr Index kBlock = 4096;
-  Matrix<Scalar> O, X, v, p;
+  RowMajorMatrix<Scalar> O, X;
+  Matrix<Scalar> v, p;
   double sum = 0.0;
   for (std::size_t begin = 0; begin < frames.size(); begin += kBlock) {
     const Index count = std::min<Index>(kBlock, static_cast<Index>(frames.size() - begin));
@@ -310,6 +323,7 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
   };
   if (state.epoch > 0 && patience_exhausted()) return finish(StopReason::EarlyStopped);
 
+  const FrameTable<Scalar> table(data);
   Iotrbm<Scalar>& model = state.model;
   auto& velocity = state.velocity;
   const Index no = model.output_dims(), nh = model.hidden_units(), dx = model.history_dims();
@@ -319,7 +333,15 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
   const Index n_chunks = (batch_rows + 49) / 50;
   std::vector<detail::CdChunk<Scalar>> chunks(static_cast<std::size_t>(n_chunks));
   for (auto& ws : chunks) ws.grad = IotrbmGradient<Scalar>::zeros(no, nh, dx);
-  IotrbmGradient<Scalar> total = velocity;
+  // The update runs in jobs that never depend on the thread count: a_jobs over A's columns,
+  // a_job_columns each, then one over W and b, whose No·Nh values count as No·Nh / (No + Nh)
+  // columns of A when the work is cut into about kUpdateJobs equal parts.
+  constexpr Index kUpdateJobs = 16;
+  const Index a_job_columns =
+      std::max<Index>(1, (dx + no * nh / (no + nh) + kUpdateJobs - 1) / kUpdateJobs);
+  const Index a_jobs = (dx + a_job_columns - 1) / a_job_columns;
+  std::vector<Scalar> update_sums(static_cast<std::size_t>(a_jobs + 1));
+  std::vector<Vector<Scalar>> update_scratch(static_cast<std::size_t>(a_jobs), Vector<Scalar>(no + nh));
   // Row-wise step sizes of A = [C P; D Q]: the first No rows are C and P.
   Vector<Scalar> rate_a(no + nh);
   rate_a.head(no).setConstant(static_cast<Scalar>(cp.learning_rate_autoregressive));
@@ -351,32 +373,56 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
       const Index rows = std::min<Index>(batch_rows, static_cast<Index>(shuffled.size() - begin));
       const Index per_chunk = (rows + n_chunks - 1) / n_chunks;
       const Index used_chunks = (rows + per_chunk - 1) / per_chunk;
-      detail::for_each_chunk(used_chunks, threads, [&](Index k) {
+      const Scalar inv_b = Scalar(1) / static_cast<Scalar>(rows);
+      auto chunk_step = [&](Index k) {
         const Index first = k * per_chunk;
-        detail::cd_chunk(model, cp, data, shuffled.data() + begin + first,
+        detail::cd_chunk(model, cp, table, shuffled.data() + begin + first,
                          std::min(per_chunk, rows - first), epoch_id,
                          static_cast<std::uint64_t>(batch), first, chunks[static_cast<std::size_t>(k)]);
-      });
-      // Fixed-order reduction.
-      total = chunks[0].grad;
-      squared_error += chunks[0].squared_error;
-      for (Index k = 1; k < used_chunks; ++k) {
-        total += chunks[static_cast<std::size_t>(k)].grad;
+      };
+      // 6. Sum the chunks' statistics in chunk order, then v ← μ v + ε (g − λ θ), θ ← θ + v,
+      // no decay on the biases. Job j < a_jobs updates columns of A one at a time (each column
+      // stays in the L1 cache through the sum and both updates), the last job W and b; all
+      // element by element, so every job gives the same numbers on any thread.
+      auto update = [&](Index j) {
+        Scalar sum = 0;
+        if (j < a_jobs) {
+          Vector<Scalar>& g = update_scratch[static_cast<std::size_t>(j)];
+          for (Index c = j * a_job_columns; c < std::min(dx, (j + 1) * a_job_columns); ++c) {
+            g = chunks[0].grad.A.col(c);
+            for (Index k = 1; k < used_chunks; ++k) g += chunks[static_cast<std::size_t>(k)].grad.A.col(c);
+            auto a = model.directed().col(c);
+            auto v = velocity.A.col(c);
+            v = mu * v + rate_a.cwiseProduct(inv_b * g - decay * a);
+            a += v;
+            sum += a.sum();
+          }
+        } else {
+          auto& g0 = chunks[0].grad;
+          for (Index k = 1; k < used_chunks; ++k) {
+            g0.W += chunks[static_cast<std::size_t>(k)].grad.W;
+            g0.b += chunks[static_cast<std::size_t>(k)].grad.b;
+          }
+          velocity.W = mu * velocity.W + eps * (inv_b * g0.W - decay * model.W());
+          velocity.b = mu * velocity.b + eps * inv_b * g0.b;
+          model.W() += velocity.W;
+          model.biases() += velocity.b;
+          sum = model.W().sum() + model.biases().sum();
+        }
+        update_sums[static_cast<std::size_t>(j)] = sum;
+      };
+      detail::two_phases(threads, used_chunks, chunk_step, a_jobs + 1, update);
+      for (Index k = 0; k < used_chunks; ++k)
         squared_error += chunks[static_cast<std::size_t>(k)].squared_error;
-      }
-      // 6. v ← μ v + ε (g − λ θ), θ ← θ + v; no decay on the biases.
-      const Scalar inv_b = Scalar(1) / static_cast<Scalar>(rows);
-      velocity.W = mu * velocity.W + eps * (inv_b * total.W - decay * model.W());
-      velocity.A = mu * velocity.A +
-                   rate_a.asDiagonal() * (inv_b * total.A - decay * model.directed());
-      velocity.b = mu * velocity.b + eps * inv_b * total.b;
-      model.W() += velocity.W;
-      model.directed() += velocity.A;
-      model.biases() += velocity.b;
-      if (const char* bad = model.first_non_finite())
-        throw NumericalError(epoch, bad,
-                             "became non-finite in minibatch " + std::to_string(batch + 1) +
-                                 " (learning rates too large?)");
+      Scalar sum = 0;
+      for (Scalar part : update_sums) sum += part;
+      // The sum is finite unless some weight is not (or the sum overflows, which
+      // first_non_finite then clears): one vectorised pass instead of seven tests per value.
+      if (!std::isfinite(sum))
+        if (const char* bad = model.first_non_finite())
+          throw NumericalError(epoch, bad,
+                               "became non-finite in minibatch " + std::to_string(batch + 1) +
+                                   " (learning rates too large?)");
       if (hooks.cancel && hooks.cancel->load(std::memory_order_relaxed))
         return finish(StopReason::Cancelled);
     }
@@ -413,7 +459,7 @@ TrainingResult<Scalar> CdTrainer<Scalar>::train(const SequenceSet<Scalar>& data,
 
     double val = std::numeric_limits<double>::quiet_NaN();
     if (validating) {
-      val = detail::validation_rms(model, data, val_frames, cp.validation_steps);
+      val = detail::validation_rms(model, table, val_frames, cp.validation_steps);
       state.validation_rms.push_back(val);
       if (!std::isfinite(val)) throw NumericalError(epoch, "validation RMS", "is not finite");
     }

@@ -53,7 +53,6 @@ struct IotrbmGradient {
   Vector<Scalar> b;  ///< No + Nh
   /// Zero gradient of the given shapes.
   static IotrbmGradient zeros(Index output_dims, Index hidden_units, Index history_dims);
-  IotrbmGradient& operator+=(const IotrbmGradient& other);
 };
 
 template <class Scalar>

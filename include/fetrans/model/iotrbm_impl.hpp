@@ -56,14 +56,6 @@ IotrbmGradient<Scalar> IotrbmGradient<Scalar>::zeros(Index output_dims, Index hi
   return g;
 }
 
-template <class Scalar>
-IotrbmGradient<Scalar>& IotrbmGradient<Scalar>::operator+=(const IotrbmGradient& other) {
-  W += other.W;
-  A += other.A;
-  b += other.b;
-  return *this;
-}
-
 // ---- Iotrbm ----
 
 template <class Scalar>

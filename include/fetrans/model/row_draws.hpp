@@ -40,9 +40,9 @@ class RowDraws {
   /// Adds σ·N(0, 1) to the first `cols` columns of X, by Box–Muller in float precision (ample
   /// for noise) on pairs of 24-bit uniforms from row i's draw `draw`: with p = ⌈cols/2⌉ radii
   /// r_k (words k) and angles a_k (words p + k), column k gets r_k cos a_k and column p + k
-  /// gets r_k sin a_k.   @param X  rows() × ≥ cols
-  template <class Scalar>
-  void add_normal(Matrix<Scalar>& X, Index cols, double sigma, std::uint32_t draw);
+  /// gets r_k sin a_k.   @param X  rows() × ≥ cols, either storage order
+  template <class Derived>
+  void add_normal(Eigen::MatrixBase<Derived>& X, Index cols, double sigma, std::uint32_t draw);
 
  private:
   /// Fills words_ with ≥ per_row words of every row's draw (column-major, rows() × ·).

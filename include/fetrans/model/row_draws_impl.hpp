@@ -18,8 +18,10 @@ void RowDraws::bernoulli(const Matrix<Scalar>& P, std::uint32_t draw, Matrix<Sca
                                                                                         : Scalar(0);
 }
 
-template <class Scalar>
-void RowDraws::add_normal(Matrix<Scalar>& X, Index cols, double sigma, std::uint32_t draw) {
+template <class Derived>
+void RowDraws::add_normal(Eigen::MatrixBase<Derived>& X, Index cols, double sigma,
+                          std::uint32_t draw) {
+  using Scalar = typename Derived::Scalar;
   if (cols <= 0) return;
   const Index pairs = (cols + 1) / 2, rest = cols - pairs, r = rows(), n = r * pairs;
   fill(2 * pairs, draw);

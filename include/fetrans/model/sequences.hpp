@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -117,28 +118,71 @@ std::vector<FrameIndex> valid_frames(const SequenceSet<Scalar>& data, int input_
   return valid_frames(data, input_order, output_order, all);
 }
 
+namespace detail {
+/// Whether an Eigen object's rows lie in memory as plain arrays (row-major, direct access,
+/// inner stride 1).
+template <class T>
+constexpr bool contiguous_frames() {
+  return T::IsRowMajor && (int(T::Flags) & Eigen::DirectAccessBit) &&
+         int(T::InnerStrideAtCompileTime) == 1;
+}
+}  // namespace detail
+
 /// Writes the history row of time t into `row` (layout in the file comment).
 /// @param outputs  #frames × No, rows t−M … t−1 are read
 /// @param inputs   #frames × Ns, rows t−N+1 … t are read
-/// @param row      1 × (M·No + N·Ns)
-template <class Scalar>
-void write_history_row(const Matrix<Scalar>& outputs, const Matrix<Scalar>& inputs, Index t,
-                       int input_order, int output_order,
-                       Eigen::Ref<typename RowVector<Scalar>::PlainObject, 0, Eigen::InnerStride<>> row) {
-  const Index no = outputs.cols(), ns = inputs.cols();
-  for (int lag = 1; lag <= output_order; ++lag)
-    row.segment((lag - 1) * no, no) = outputs.row(t - lag);
-  const Index offset = output_order * no;
-  for (int k = 0; k < input_order; ++k) row.segment(offset + k * ns, ns) = inputs.row(t - k);
+/// @param row      1 × (M·No + N·Ns): a row vector or one row of a matrix
+template <class DO, class DI, class Row>
+void write_history_row(const Eigen::MatrixBase<DO>& outputs, const Eigen::MatrixBase<DI>& inputs,
+                       Index t, int input_order, int output_order, Row&& row) {
+  const Index no = outputs.cols(), ns = inputs.cols(), offset = output_order * no;
+  if constexpr (detail::contiguous_frames<DO>() && detail::contiguous_frames<DI>() &&
+                detail::contiguous_frames<std::decay_t<Row>>()) {
+    // Whole frames side by side on both ends (FrameTable into a row-major X): plain copies,
+    // without the per-segment set-up of Eigen's dynamic-size assignment.
+    auto* out = row.data();
+    for (int lag = 1; lag <= output_order; ++lag)
+      std::copy_n(outputs.derived().data() + (t - lag) * outputs.outerStride(), no, out + (lag - 1) * no);
+    for (int k = 0; k < input_order; ++k)
+      std::copy_n(inputs.derived().data() + (t - k) * inputs.outerStride(), ns, out + offset + k * ns);
+  } else {
+    for (int lag = 1; lag <= output_order; ++lag)
+      row.segment((lag - 1) * no, no) = outputs.row(t - lag);
+    for (int k = 0; k < input_order; ++k) row.segment(offset + k * ns, ns) = inputs.row(t - k);
+  }
 }
 
+/// The sequences of a SequenceSet stored frame by frame (row-major), so that gathering a history
+/// row copies whole frames instead of single values strided by the sequence's length: several
+/// times faster, and the trainer gathers every training frame once per epoch.
+template <class Scalar>
+class FrameTable {
+ public:
+  explicit FrameTable(const SequenceSet<Scalar>& data)
+      : input_dims_(data.input_dims()), output_dims_(data.output_dims()) {
+    for (Index n = 0; n < data.size(); ++n) {
+      inputs_.emplace_back(data.input(n));
+      outputs_.emplace_back(data.output(n));
+    }
+  }
+  Index input_dims() const { return input_dims_; }
+  Index output_dims() const { return output_dims_; }
+  const RowMajorMatrix<Scalar>& input(Index n) const { return inputs_[static_cast<std::size_t>(n)]; }
+  const RowMajorMatrix<Scalar>& output(Index n) const { return outputs_[static_cast<std::size_t>(n)]; }
+
+ private:
+  Index input_dims_, output_dims_;
+  std::vector<RowMajorMatrix<Scalar>> inputs_, outputs_;
+};
+
 /// Gathers `count` target frames: their clean outputs and their history rows.
+/// @param data    a SequenceSet, or its FrameTable (the same numbers, gathered faster)
 /// @param frames  pointer to `count` valid frames
 /// @param O       resized to count × No: o_t
 /// @param X       resized to count × (M·No + N·Ns): [Xo | Xs]
-template <class Scalar>
-void gather_frames(const SequenceSet<Scalar>& data, const FrameIndex* frames, Index count,
-                   int input_order, int output_order, Matrix<Scalar>& O, Matrix<Scalar>& X) {
+template <class Data, class MatrixO, class MatrixX>
+void gather_frames(const Data& data, const FrameIndex* frames, Index count, int input_order,
+                   int output_order, MatrixO& O, MatrixX& X) {
   O.resize(count, data.output_dims());
   X.resize(count, history_dims(data.input_dims(), data.output_dims(), input_order, output_order));
   for (Index i = 0; i < count; ++i) {
