@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#if defined(__AVX2__)
+#if defined(__AVX2__) || defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
@@ -12,14 +12,45 @@ namespace {
 
 constexpr std::uint32_t kMul0 = 0xD2511F53u, kMul1 = 0xCD9E8D57u;
 constexpr std::uint32_t kWeyl0 = 0x9E3779B9u, kWeyl1 = 0xBB67AE85u;
+#if defined(__AVX512F__)
+constexpr int kLanes = 16;
+#else
 constexpr int kLanes = 8;
+#endif
 
 /// The ten rounds of philox4x32_10 (core/random.hpp) on kLanes counters side by side:
 /// c0..c3[l] is counter l, replaced by its output block.
 void philox_lanes(std::uint32_t* c0, std::uint32_t* c1, std::uint32_t* c2, std::uint32_t* c3,
                   std::uint64_t seed) {
   std::uint32_t k0 = static_cast<std::uint32_t>(seed), k1 = static_cast<std::uint32_t>(seed >> 32);
-#if defined(__AVX2__)
+#if defined(__AVX512F__)
+  // As the AVX2 branch below, 16 lanes at a time.
+  __m512i x0 = _mm512_loadu_si512(c0), x1 = _mm512_loadu_si512(c1);
+  __m512i x2 = _mm512_loadu_si512(c2), x3 = _mm512_loadu_si512(c3);
+  const __m512i m0 = _mm512_set1_epi32(static_cast<int>(kMul0));
+  const __m512i m1 = _mm512_set1_epi32(static_cast<int>(kMul1));
+  auto mul = [](__m512i a, __m512i m, __m512i& lo, __m512i& hi) {
+    const __m512i even = _mm512_mul_epu32(a, m);
+    const __m512i odd = _mm512_mul_epu32(_mm512_srli_epi64(a, 32), m);
+    lo = _mm512_mask_blend_epi32(0xAAAA, even, _mm512_slli_epi64(odd, 32));
+    hi = _mm512_mask_blend_epi32(0xAAAA, _mm512_srli_epi64(even, 32), odd);
+  };
+  for (int round = 0; round < 10; ++round) {
+    __m512i lo0, hi0, lo1, hi1;
+    mul(x0, m0, lo0, hi0);
+    mul(x2, m1, lo1, hi1);
+    x0 = _mm512_xor_si512(_mm512_xor_si512(hi1, x1), _mm512_set1_epi32(static_cast<int>(k0)));
+    x1 = lo1;
+    x2 = _mm512_xor_si512(_mm512_xor_si512(hi0, x3), _mm512_set1_epi32(static_cast<int>(k1)));
+    x3 = lo0;
+    k0 += kWeyl0;
+    k1 += kWeyl1;
+  }
+  _mm512_storeu_si512(c0, x0);
+  _mm512_storeu_si512(c1, x1);
+  _mm512_storeu_si512(c2, x2);
+  _mm512_storeu_si512(c3, x3);
+#elif defined(__AVX2__)
   // 32 × 32 → 64-bit products of the even and the odd lanes, recombined into their low and
   // high halves.
   __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c0));
@@ -65,33 +96,21 @@ void philox_lanes(std::uint32_t* c0, std::uint32_t* c1, std::uint32_t* c2, std::
 #endif
 }
 
-/// Rows [row_begin, rows) of philox_words, lane by lane over (row, block) pairs.
-void philox_words_lanes(std::uint64_t seed, const std::uint64_t* keys, Index row_begin,
-                        Index rows, Index blocks, std::uint32_t draw, std::uint32_t* out) {
-  alignas(32) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes];
-  Index row[kLanes], block[kLanes];
-  const Index total = (rows - row_begin) * blocks;
-  Index i = row_begin, b = 0;  // the (row, block) of the next lane: rows vary fastest
-  for (Index first = 0; first < total; first += kLanes) {
-    const int used = static_cast<int>(std::min<Index>(kLanes, total - first));
+/// Row i of philox_words: its blocks kLanes at a time (the rows left over by the whole groups).
+void philox_row(std::uint64_t seed, std::uint64_t key, Index i, Index rows, Index blocks,
+                std::uint32_t draw, std::uint32_t* out) {
+  alignas(64) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes];
+  for (Index first = 0; first < blocks; first += kLanes) {
+    const int used = static_cast<int>(std::min<Index>(kLanes, blocks - first));
     for (int l = 0; l < kLanes; ++l) {
-      if (l < used) {
-        row[l] = i;
-        block[l] = b;
-        if (++i == rows) i = row_begin, ++b;
-      } else {  // idle lanes repeat the first
-        row[l] = row[0];
-        block[l] = block[0];
-      }
-      const std::uint64_t key = keys[row[l]];
-      c0[l] = static_cast<std::uint32_t>(block[l]);
+      c0[l] = static_cast<std::uint32_t>(first + l);  // idle lanes compute blocks never stored
       c1[l] = draw;
       c2[l] = static_cast<std::uint32_t>(key);
       c3[l] = static_cast<std::uint32_t>(key >> 32);
     }
     philox_lanes(c0, c1, c2, c3, seed);
     for (int l = 0; l < used; ++l) {
-      std::uint32_t* o = out + 4 * block[l] * rows + row[l];
+      std::uint32_t* o = out + 4 * (first + l) * rows + i;
       o[0] = c0[l];
       o[rows] = c1[l];
       o[2 * rows] = c2[l];
@@ -105,9 +124,9 @@ void philox_words_lanes(std::uint64_t seed, const std::uint64_t* keys, Index row
 void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Index blocks,
                   std::uint32_t draw, std::uint32_t* out) {
   // Whole groups of kLanes rows: one block of kLanes consecutive rows per call, so the counters
-  // are set and the words stored as whole vectors; the other rows lane by lane.
+  // are set and the words stored as whole vectors; the other rows kLanes blocks per call.
   const Index grouped = rows / kLanes * kLanes;
-  alignas(32) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes], lo[kLanes], hi[kLanes];
+  alignas(64) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes], lo[kLanes], hi[kLanes];
   for (Index i = 0; i < grouped; i += kLanes) {
     for (int l = 0; l < kLanes; ++l) {
       lo[l] = static_cast<std::uint32_t>(keys[i + l]);
@@ -128,7 +147,7 @@ void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Ind
       std::copy(c3, c3 + kLanes, o + 3 * rows);
     }
   }
-  if (grouped < rows) philox_words_lanes(seed, keys, grouped, rows, blocks, draw, out);
+  for (Index i = grouped; i < rows; ++i) philox_row(seed, keys[i], i, rows, blocks, draw, out);
 }
 
 void RowDraws::fill(Index per_row, std::uint32_t draw) {

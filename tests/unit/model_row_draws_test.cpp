@@ -12,22 +12,24 @@ namespace {
 using fetrans::testing::test_seed;
 
 // philox_words is RandomStream's own sequence: row i's draw d is the stream (seed, ids_i)
-// after seek(d << 32), word for word, for any number of rows (including the odd lane counts).
+// after seek(d << 32), word for word, for any number of rows and blocks (including counts that
+// leave lanes of the 8- or 16-lane kernels idle).
 TEST(RowDraws, WordsAreTheRandomStreamsSequence) {
   const std::uint64_t seed = test_seed();
-  for (Index rows : {1, 3, 17}) {
-    const Index blocks = 7;
-    std::vector<std::uint64_t> keys;
-    for (Index i = 0; i < rows; ++i) keys.push_back(stream_id({5, 9, static_cast<std::uint64_t>(i)}));
-    for (std::uint32_t draw : {0u, 3u}) {
-      std::vector<std::uint32_t> out(static_cast<std::size_t>(4 * blocks * rows));
-      philox_words(seed, keys.data(), rows, blocks, draw, out.data());
-      for (Index i = 0; i < rows; ++i) {
-        RandomStream rng(seed, {5, 9, static_cast<std::uint64_t>(i)});
-        rng.seek(std::uint64_t{draw} << 32);
-        for (Index w = 0; w < 4 * blocks; ++w)
-          ASSERT_EQ(out[static_cast<std::size_t>(w * rows + i)], rng())
-              << "rows " << rows << ", row " << i << ", word " << w << ", draw " << draw;
+  for (Index rows : {1, 3, 17, 33}) {
+    for (Index blocks : {7, 20}) {
+      std::vector<std::uint64_t> keys;
+      for (Index i = 0; i < rows; ++i) keys.push_back(stream_id({5, 9, static_cast<std::uint64_t>(i)}));
+      for (std::uint32_t draw : {0u, 3u}) {
+        std::vector<std::uint32_t> out(static_cast<std::size_t>(4 * blocks * rows));
+        philox_words(seed, keys.data(), rows, blocks, draw, out.data());
+        for (Index i = 0; i < rows; ++i) {
+          RandomStream rng(seed, {5, 9, static_cast<std::uint64_t>(i)});
+          rng.seek(std::uint64_t{draw} << 32);
+          for (Index w = 0; w < 4 * blocks; ++w)
+            ASSERT_EQ(out[static_cast<std::size_t>(w * rows + i)], rng())
+                << "rows " << rows << ", row " << i << ", word " << w << ", draw " << draw;
+        }
       }
     }
   }

@@ -59,6 +59,7 @@ namespace detail {
 /// (seed, {21, n, r, t}); draw 0 the initial noise, draw s the hidden sample of Gibbs step s.
 template <class Scalar>
 struct GenerationWorkspace {
+  Matrix<Scalar> Wt;  // the model's Wᵀ, Nh × No
   Matrix<Scalar> hat, v, p, h;
   RowDraws draws;
 };
