@@ -23,17 +23,8 @@ nlohmann::ordered_json TransferCheckpoint::to_json() const {
 }
 
 TransferCheckpoint TransferCheckpoint::from_json(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object()) throw InvalidArgument(source + ": expected a JSON object, got " + std::string(j.type_name()));
-  const auto& format = required_field(j, "format", source);
-  if (format != kFormat)
-    throw InvalidArgument(source + ": not a fetrans training checkpoint ('format' is " + format.dump() + ")");
-  const auto& version_field = required_field(j, "version", source);
-  if (!version_field.is_number_integer()) throw InvalidArgument(source + ": 'version' must be an integer");
-  if (version_field.get<int>() > kFormatVersion)
-    throw InvalidArgument(source + ": checkpoint format version " + version_field.dump() + " is newer than this fetrans (" +
-                          fetrans::version() + ") reads (" + std::to_string(kFormatVersion) + ")");
+  check_document_header(j, kFormat, kFormatVersion, "training checkpoint", source);
   require_checksum(j, source);
-  verify_checksum(j, source);
   TransferCheckpoint out;
   try {
     out.kind = required_field(j, "kind", source).get<std::string>();

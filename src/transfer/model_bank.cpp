@@ -77,14 +77,9 @@ ModelBank ModelBank::from_json(const nlohmann::json& j, const std::string& sourc
     bank.from_model_file_ = true;
     return bank;
   }
-  if (format != kFormat)
-    throw InvalidArgument(source + ": not a fetrans model or model bank file ('format' is " + format.dump() + ")");
-  const auto& version_field = required_field(j, "version", source);
-  if (!version_field.is_number_integer()) throw InvalidArgument(source + ": 'version' must be an integer");
-  if (version_field.get<int>() > kFormatVersion)
-    throw InvalidArgument(source + ": model bank format version " + version_field.dump() + " is newer than this fetrans (" +
-                          fetrans::version() + ") reads (" + std::to_string(kFormatVersion) + "); upgrade fetrans");
-  verify_checksum(j, source);
+  // Named "model or model bank" when the format is neither (a model was handled above).
+  check_document_header(j, kFormat, kFormatVersion, format == kFormat ? "model bank" : "model or model bank",
+                        source);
   const auto& models = required_field(j, "models", source);
   const auto& emotions = required_field(j, "emotions", source);
   if (!models.is_array() || models.empty()) throw InvalidArgument(source + ": 'models' must be a non-empty array");

@@ -49,6 +49,26 @@ void require_checksum(const nlohmann::json& document, const std::string& source)
     throw ParseError(source, "checksum missing: edited by hand or corrupt");
 }
 
+int check_document_header(const nlohmann::json& document, const char* format, int max_version,
+                          const std::string& what, const std::string& source) {
+  if (!document.is_object())
+    throw InvalidArgument(source + ": expected a JSON object, got " + std::string(document.type_name()));
+  const auto& format_field = required_field(document, "format", source);
+  if (format_field != format)
+    throw InvalidArgument(source + ": not a fetrans " + what + " file ('format' is " +
+                          format_field.dump() + ")");
+  const auto& version_field = required_field(document, "version", source);
+  if (!version_field.is_number_integer())
+    throw InvalidArgument(source + ": 'version' must be an integer");
+  const int version = version_field.get<int>();
+  if (version > max_version)
+    throw InvalidArgument(source + ": " + what + " format version " + version_field.dump() +
+                          " is newer than this fetrans (" + fetrans::version() + ") reads (" +
+                          std::to_string(max_version) + "); upgrade fetrans");
+  verify_checksum(document, source);
+  return version;
+}
+
 nlohmann::json read_model_document(const std::string& path) {
   const std::string text = read_file(path);
   try {
@@ -227,17 +247,7 @@ nlohmann::ordered_json TransferModel::to_json() const {
 }
 
 TransferModel TransferModel::from_json(const nlohmann::json& j, const std::string& source) {
-  const auto& format = required_field(j, "format", source);
-  if (format != kFormat)
-    throw InvalidArgument(source + ": not a fetrans model file ('format' is " + format.dump() + ")");
-  const auto& version_field = required_field(j, "version", source);
-  if (!version_field.is_number_integer())
-    throw InvalidArgument(source + ": 'version' must be an integer");
-  if (version_field.get<int>() > kFormatVersion)
-    throw InvalidArgument(source + ": model format version " + version_field.dump() +
-                          " is newer than this fetrans (" + fetrans::version() + ") reads (" +
-                          std::to_string(kFormatVersion) + "); upgrade fetrans");
-  verify_checksum(j, source);
+  check_document_header(j, kFormat, kFormatVersion, "model", source);
   TransferModel out;
   try {
     out.from_ = required_field(j, "from", source).get<std::string>();
