@@ -19,21 +19,21 @@ constexpr int kLanes = 8;
 #endif
 
 /// The ten rounds of philox4x32_10 (core/random.hpp) on kLanes counters side by side:
-/// c0..c3[l] is counter l, replaced by its output block.
-void philox_lanes(std::uint32_t* c0, std::uint32_t* c1, std::uint32_t* c2, std::uint32_t* c3,
-                  std::uint64_t seed) {
+/// in[q·kLanes + l] is word q of counter l; word q of its output block goes to out[q·stride + l].
+void philox_lanes(const std::uint32_t* in, std::uint32_t* out, Index stride, std::uint64_t seed) {
   std::uint32_t k0 = static_cast<std::uint32_t>(seed), k1 = static_cast<std::uint32_t>(seed >> 32);
 #if defined(__AVX512F__)
-  // As the AVX2 branch below, 16 lanes at a time.
-  __m512i x0 = _mm512_loadu_si512(c0), x1 = _mm512_loadu_si512(c1);
-  __m512i x2 = _mm512_loadu_si512(c2), x3 = _mm512_loadu_si512(c3);
+  // As the AVX2 branch below, 16 lanes at a time; each product's halves moved into place by
+  // one in-lane shuffle.
+  __m512i x0 = _mm512_loadu_si512(in), x1 = _mm512_loadu_si512(in + kLanes);
+  __m512i x2 = _mm512_loadu_si512(in + 2 * kLanes), x3 = _mm512_loadu_si512(in + 3 * kLanes);
   const __m512i m0 = _mm512_set1_epi32(static_cast<int>(kMul0));
   const __m512i m1 = _mm512_set1_epi32(static_cast<int>(kMul1));
   auto mul = [](__m512i a, __m512i m, __m512i& lo, __m512i& hi) {
     const __m512i even = _mm512_mul_epu32(a, m);
     const __m512i odd = _mm512_mul_epu32(_mm512_srli_epi64(a, 32), m);
-    lo = _mm512_mask_blend_epi32(0xAAAA, even, _mm512_slli_epi64(odd, 32));
-    hi = _mm512_mask_blend_epi32(0xAAAA, _mm512_srli_epi64(even, 32), odd);
+    lo = _mm512_mask_shuffle_epi32(even, 0xAAAA, odd, _MM_PERM_CDAB);
+    hi = _mm512_mask_shuffle_epi32(odd, 0x5555, even, _MM_PERM_CDAB);
   };
   for (int round = 0; round < 10; ++round) {
     __m512i lo0, hi0, lo1, hi1;
@@ -46,17 +46,15 @@ void philox_lanes(std::uint32_t* c0, std::uint32_t* c1, std::uint32_t* c2, std::
     k0 += kWeyl0;
     k1 += kWeyl1;
   }
-  _mm512_storeu_si512(c0, x0);
-  _mm512_storeu_si512(c1, x1);
-  _mm512_storeu_si512(c2, x2);
-  _mm512_storeu_si512(c3, x3);
+  _mm512_storeu_si512(out, x0);
+  _mm512_storeu_si512(out + stride, x1);
+  _mm512_storeu_si512(out + 2 * stride, x2);
+  _mm512_storeu_si512(out + 3 * stride, x3);
 #elif defined(__AVX2__)
   // 32 × 32 → 64-bit products of the even and the odd lanes, recombined into their low and
   // high halves.
-  __m256i x0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c0));
-  __m256i x1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c1));
-  __m256i x2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c2));
-  __m256i x3 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c3));
+  auto load = [](const std::uint32_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); };
+  __m256i x0 = load(in), x1 = load(in + kLanes), x2 = load(in + 2 * kLanes), x3 = load(in + 3 * kLanes);
   const __m256i m0 = _mm256_set1_epi32(static_cast<int>(kMul0));
   const __m256i m1 = _mm256_set1_epi32(static_cast<int>(kMul1));
   auto mul = [](__m256i a, __m256i m, __m256i& lo, __m256i& hi) {
@@ -76,45 +74,44 @@ void philox_lanes(std::uint32_t* c0, std::uint32_t* c1, std::uint32_t* c2, std::
     k0 += kWeyl0;
     k1 += kWeyl1;
   }
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c0), x0);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c1), x1);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c2), x2);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(c3), x3);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), x0);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + stride), x1);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 2 * stride), x2);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 3 * stride), x3);
 #else
+  std::uint32_t c[4][kLanes];
+  std::copy(in, in + 4 * kLanes, &c[0][0]);
   for (int round = 0; round < 10; ++round) {
     for (int l = 0; l < kLanes; ++l) {
-      const std::uint64_t p0 = std::uint64_t{kMul0} * c0[l];
-      const std::uint64_t p1 = std::uint64_t{kMul1} * c2[l];
-      c0[l] = static_cast<std::uint32_t>(p1 >> 32) ^ c1[l] ^ k0;
-      c1[l] = static_cast<std::uint32_t>(p1);
-      c2[l] = static_cast<std::uint32_t>(p0 >> 32) ^ c3[l] ^ k1;
-      c3[l] = static_cast<std::uint32_t>(p0);
+      const std::uint64_t p0 = std::uint64_t{kMul0} * c[0][l];
+      const std::uint64_t p1 = std::uint64_t{kMul1} * c[2][l];
+      c[0][l] = static_cast<std::uint32_t>(p1 >> 32) ^ c[1][l] ^ k0;
+      c[1][l] = static_cast<std::uint32_t>(p1);
+      c[2][l] = static_cast<std::uint32_t>(p0 >> 32) ^ c[3][l] ^ k1;
+      c[3][l] = static_cast<std::uint32_t>(p0);
     }
     k0 += kWeyl0;
     k1 += kWeyl1;
   }
+  for (int q = 0; q < 4; ++q) std::copy(c[q], c[q] + kLanes, out + q * stride);
 #endif
 }
 
 /// Row i of philox_words: its blocks kLanes at a time (the rows left over by the whole groups).
 void philox_row(std::uint64_t seed, std::uint64_t key, Index i, Index rows, Index blocks,
                 std::uint32_t draw, std::uint32_t* out) {
-  alignas(64) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes];
+  alignas(64) std::uint32_t in[4 * kLanes], words[4 * kLanes];
+  std::fill(in + kLanes, in + 2 * kLanes, draw);
+  std::fill(in + 2 * kLanes, in + 3 * kLanes, static_cast<std::uint32_t>(key));
+  std::fill(in + 3 * kLanes, in + 4 * kLanes, static_cast<std::uint32_t>(key >> 32));
   for (Index first = 0; first < blocks; first += kLanes) {
     const int used = static_cast<int>(std::min<Index>(kLanes, blocks - first));
-    for (int l = 0; l < kLanes; ++l) {
-      c0[l] = static_cast<std::uint32_t>(first + l);  // idle lanes compute blocks never stored
-      c1[l] = draw;
-      c2[l] = static_cast<std::uint32_t>(key);
-      c3[l] = static_cast<std::uint32_t>(key >> 32);
-    }
-    philox_lanes(c0, c1, c2, c3, seed);
+    for (int l = 0; l < kLanes; ++l)
+      in[l] = static_cast<std::uint32_t>(first + l);  // idle lanes compute blocks never stored
+    philox_lanes(in, words, kLanes, seed);
     for (int l = 0; l < used; ++l) {
       std::uint32_t* o = out + 4 * (first + l) * rows + i;
-      o[0] = c0[l];
-      o[rows] = c1[l];
-      o[2 * rows] = c2[l];
-      o[3 * rows] = c3[l];
+      for (int q = 0; q < 4; ++q) o[q * rows] = words[q * kLanes + l];
     }
   }
 }
@@ -123,28 +120,19 @@ void philox_row(std::uint64_t seed, std::uint64_t key, Index i, Index rows, Inde
 
 void philox_words(std::uint64_t seed, const std::uint64_t* keys, Index rows, Index blocks,
                   std::uint32_t draw, std::uint32_t* out) {
-  // Whole groups of kLanes rows: one block of kLanes consecutive rows per call, so the counters
-  // are set and the words stored as whole vectors; the other rows kLanes blocks per call.
+  // Whole groups of kLanes rows: block b of kLanes consecutive rows per call, its words stored
+  // straight into `out`; the other rows kLanes blocks per call.
   const Index grouped = rows / kLanes * kLanes;
-  alignas(64) std::uint32_t c0[kLanes], c1[kLanes], c2[kLanes], c3[kLanes], lo[kLanes], hi[kLanes];
+  alignas(64) std::uint32_t in[4 * kLanes];
+  std::fill(in + kLanes, in + 2 * kLanes, draw);
   for (Index i = 0; i < grouped; i += kLanes) {
     for (int l = 0; l < kLanes; ++l) {
-      lo[l] = static_cast<std::uint32_t>(keys[i + l]);
-      hi[l] = static_cast<std::uint32_t>(keys[i + l] >> 32);
+      in[2 * kLanes + l] = static_cast<std::uint32_t>(keys[i + l]);
+      in[3 * kLanes + l] = static_cast<std::uint32_t>(keys[i + l] >> 32);
     }
     for (Index b = 0; b < blocks; ++b) {
-      for (int l = 0; l < kLanes; ++l) {
-        c0[l] = static_cast<std::uint32_t>(b);
-        c1[l] = draw;
-        c2[l] = lo[l];
-        c3[l] = hi[l];
-      }
-      philox_lanes(c0, c1, c2, c3, seed);
-      std::uint32_t* o = out + 4 * b * rows + i;
-      std::copy(c0, c0 + kLanes, o);
-      std::copy(c1, c1 + kLanes, o + rows);
-      std::copy(c2, c2 + kLanes, o + 2 * rows);
-      std::copy(c3, c3 + kLanes, o + 3 * rows);
+      std::fill(in, in + kLanes, static_cast<std::uint32_t>(b));
+      philox_lanes(in, out + 4 * b * rows + i, rows, seed);
     }
   }
   for (Index i = grouped; i < rows; ++i) philox_row(seed, keys[i], i, rows, blocks, draw, out);

@@ -31,18 +31,24 @@ void RowDraws::add_normal(Eigen::MatrixBase<Derived>& X, Index cols, double sigm
   const Index padded = (n + 15) / 16 * 16;
   radius_.setConstant(padded, 0.5f);
   angle_.setConstant(padded, 0.5f);
+  // The uniforms are laid out in X's storage order (words_ is column-major), so that the sums
+  // below run along memory; the values do not depend on the layout.
+  using Layout = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic,
+                               Derived::IsRowMajor ? Eigen::RowMajor : Eigen::ColMajor>;
   const std::uint32_t* w = words_.data();
-  for (Index k = 0; k < n; ++k) {
-    radius_(k) = (static_cast<float>(w[k] >> 8) + 0.5f) * 0x1.0p-24f;
-    angle_(k) = (static_cast<float>(w[n + k] >> 8) + 0.5f) * 0x1.0p-24f;
-  }
+  for (Index k = 0; k < pairs; ++k)
+    for (Index i = 0; i < r; ++i) {
+      const Index at = Derived::IsRowMajor ? i * pairs + k : k * r + i;
+      radius_(at) = (static_cast<float>(w[k * r + i] >> 8) + 0.5f) * 0x1.0p-24f;
+      angle_(at) = (static_cast<float>(w[n + k * r + i] >> 8) + 0.5f) * 0x1.0p-24f;
+    }
   radius_ = (-2.0f * radius_.log()).sqrt() * static_cast<float>(sigma);
   angle_ *= 6.2831853f;
   cosine_ = radius_ * angle_.cos();
   sine_ = radius_ * angle_.sin();
-  X.leftCols(pairs) += Eigen::Map<const Eigen::MatrixXf>(cosine_.data(), r, pairs).template cast<Scalar>();
+  X.leftCols(pairs) += Eigen::Map<const Layout>(cosine_.data(), r, pairs).template cast<Scalar>();
   X.middleCols(pairs, rest) +=
-      Eigen::Map<const Eigen::MatrixXf>(sine_.data(), r, pairs).leftCols(rest).template cast<Scalar>();
+      Eigen::Map<const Layout>(sine_.data(), r, pairs).leftCols(rest).template cast<Scalar>();
 }
 
 }  // namespace fetrans
