@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -65,6 +66,21 @@ double median_seconds(const std::function<void()>& fn, int repeats = g_repeats) 
   return median(t);
 }
 
+/// Median seconds of a and of b, timed in turns (a, b, a, b, …) after one warm-up run of each:
+/// on a machine whose speed drifts (other virtual machines on the host), a ratio of the two
+/// then compares runs made at the same moments.
+std::pair<double, double> interleaved_median_seconds(const std::function<void()>& a,
+                                                     const std::function<void()>& b) {
+  a();
+  b();
+  std::vector<double> ta, tb;
+  for (int r = 0; r < g_repeats; ++r) {
+    ta.push_back(seconds_of(a));
+    tb.push_back(seconds_of(b));
+  }
+  return {median(ta), median(tb)};
+}
+
 Json figure(const std::string& name, const std::string& unit, double value) {
   return Json{{"name", name}, {"unit", unit}, {"value", value}};
 }
@@ -86,13 +102,23 @@ MatrixXd random_walk(Index frames, Index dims, std::uint64_t id) {
 }
 
 // ---- Single-thread GEMM peak: the yardstick of the training GFLOP/s. ----
+constexpr Index kGemmSize = 512;
+
+/// One 512 × 512 GEMM; its rate is 2·512³ FLOPs over its time.
+template <class Scalar>
+struct GemmProbe {
+  Matrix<Scalar> a = normal_matrix<Scalar>(kGemmSize, kGemmSize, 1.0, 1);
+  Matrix<Scalar> b = normal_matrix<Scalar>(kGemmSize, kGemmSize, 1.0, 2);
+  Matrix<Scalar> c = Matrix<Scalar>(kGemmSize, kGemmSize);
+  void operator()() { c.noalias() = a * b; }
+  static double gflops(double seconds) { return 2.0 * std::pow(double(kGemmSize), 3) / seconds * 1e-9; }
+};
+
 template <class Scalar>
 double gemm_peak_gflops() {
-  const Index n = 512;
-  const Matrix<Scalar> a = normal_matrix<Scalar>(n, n, 1.0, 1), b = normal_matrix<Scalar>(n, n, 1.0, 2);
-  Matrix<Scalar> c(n, n);
-  const double sec = median_seconds([&] { c.noalias() = a * b; });
-  return 2.0 * n * n * n / sec * 1e-9;
+  GemmProbe<Scalar> probe;
+  for (int i = 0; i < 50; ++i) probe();  // about 0.2 s: the core at its working clock first
+  return GemmProbe<Scalar>::gflops(median_seconds([&] { probe(); }));
 }
 
 // ---- CD-k training throughput at the paper's shapes (30 dims each side, N = 4, M = 6). ----
@@ -114,6 +140,11 @@ double cd_flops_per_frame(Index hidden, int k) {
   return 4.0 * dx * (kDims + hidden) + (6.0 + 4.0 * k) * kDims * hidden;
 }
 
+std::string cd_name(int k, Index hidden, const std::string& scalar, int threads) {
+  return "cd" + std::to_string(k) + "_train_h" + std::to_string(hidden) + "_" + scalar +
+         (threads > 1 ? "_t" + std::to_string(threads) : "");
+}
+
 template <class Scalar>
 Json bench_cd(const std::string& scalar, Index hidden, int k, int threads, int epochs) {
   // 10 sequences of 1006 frames: 10,000 valid frames, 100 minibatches of 100 per epoch.
@@ -132,58 +163,86 @@ Json bench_cd(const std::string& scalar, Index hidden, int k, int threads, int e
   cp.patience = 0;
   cp.threads = threads;
   const CdTrainer<Scalar> trainer(mp, cp);
-  const double sec = median_seconds([&] { (void)trainer.train(data); });
-  const double fps = frames * epochs / sec;
-  Json f = figure("cd" + std::to_string(k) + "_train_h" + std::to_string(hidden) + "_" + scalar +
-                      (threads > 1 ? "_t" + std::to_string(threads) : ""),
-                  "frames/s", fps);
+  auto train = [&] { (void)trainer.train(data); };
+  Json f;
+  if (threads == 1) {
+    // The GEMM peak timed in turns with the training: the fraction of the peak compares runs
+    // made at the same moments.
+    GemmProbe<Scalar> probe;
+    const auto [sec, gemm_sec] = interleaved_median_seconds(train, [&] { probe(); });
+    f = figure(cd_name(k, hidden, scalar, threads), "frames/s", frames * epochs / sec);
+    f["gemm_peak_gflops"] = GemmProbe<Scalar>::gflops(gemm_sec);
+  } else {
+    // The one-thread run timed in turns with this one: the speed-up compares runs made at the
+    // same moments.
+    cp.threads = 1;
+    const CdTrainer<Scalar> one(mp, cp);
+    const auto [sec, one_sec] = interleaved_median_seconds(train, [&] { (void)one.train(data); });
+    f = figure(cd_name(k, hidden, scalar, threads), "frames/s", frames * epochs / sec);
+    f["one_thread_value"] = frames * epochs / one_sec;
+  }
   f["flops_per_frame"] = cd_flops_per_frame(hidden, k);
-  f["gflops"] = fps * cd_flops_per_frame(hidden, k) * 1e-9;
+  f["gflops"] = f["value"].get<double>() * cd_flops_per_frame(hidden, k) * 1e-9;
   f["threads"] = threads;
   return f;
 }
 
 // ---- Generation with 30 Gibbs steps. ----
-Iotrbm<double> random_model(Index hidden) {
+template <class Scalar>
+Iotrbm<Scalar> random_model(Index hidden) {
   IotrbmParams mp;
   mp.hidden_units = static_cast<int>(hidden);
   mp.input_order = kInputOrder;
   mp.output_order = kOutputOrder;
-  Iotrbm<double> model(mp, kDims, kDims);
-  model.W() = normal_matrix<double>(kDims, hidden, 0.01, 11);
-  model.directed() = normal_matrix<double>(kDims + hidden, model.history_dims(), 0.01, 12);
-  model.d().setConstant(-0.5);
+  Iotrbm<Scalar> model(mp, kDims, kDims);
+  model.W() = normal_matrix<Scalar>(kDims, hidden, 0.01, 11);
+  model.directed() = normal_matrix<Scalar>(kDims + hidden, model.history_dims(), 0.01, 12);
+  model.d().setConstant(Scalar(-0.5));
   return model;
 }
 
-std::vector<Json> bench_generation(Index hidden) {
-  const Iotrbm<double> model = random_model(hidden);
+/// FLOPs of one generated frame (generator.hpp's loop): the dynamic biases, then G products
+/// v·W and G products with Wᵀ (G − 1 sampled steps and the mean-field output).
+double generation_flops_per_frame(Index hidden, int gibbs_steps) {
+  const double dx = kOutputOrder * kDims + kInputOrder * kDims;
+  return 2.0 * dx * (kDims + hidden) + 4.0 * gibbs_steps * kDims * hidden;
+}
+
+/// One stream (2000 frames, the NumPy peer's shape), 100 sequences of 300 frames together, and
+/// the latency of GeneratorStream::step (p50 and p99 of 2000 steps, wall clock; double only).
+template <class Scalar>
+std::vector<Json> bench_generation(Index hidden, const std::string& suffix) {
+  const Iotrbm<Scalar> model = random_model<Scalar>(hidden);
   GeneratorParams gp;  // 30 Gibbs steps, stochastic, one run
-  const Generator<double> gen(model, gp);
+  const Generator<Scalar> gen(model, gp);
   const Index seed = gen.seed_frames();
   std::vector<Json> out;
-  const std::string h = "_h" + std::to_string(hidden);
-
-  // One stream: one sequence of 2000 frames (the NumPy peer's shape).
+  const std::string h = "_h" + std::to_string(hidden) + suffix;
+  auto rate = [&](const std::string& name, double frames, double sec) {
+    Json f = figure(name, "frames/s", frames / sec);
+    f["flops_per_frame"] = generation_flops_per_frame(hidden, gp.gibbs_steps);
+    f["gflops"] = frames / sec * generation_flops_per_frame(hidden, gp.gibbs_steps) * 1e-9;
+    return f;
+  };
   {
-    const std::vector<MatrixXd> in{random_walk(2000, kDims, 21)}, init{random_walk(seed, kDims, 22)};
+    const std::vector<Matrix<Scalar>> in{random_walk(2000, kDims, 21).cast<Scalar>()},
+        init{random_walk(seed, kDims, 22).cast<Scalar>()};
     const double sec = median_seconds([&] { (void)gen.generate(in, init); });
-    out.push_back(figure("generate" + h, "frames/s", (2000 - seed) / sec));
+    out.push_back(rate("generate" + h, static_cast<double>(2000 - seed), sec));
   }
-  // Batched: 100 sequences of 300 frames generated together.
   {
-    std::vector<MatrixXd> in, init;
+    std::vector<Matrix<Scalar>> in, init;
     for (int n = 0; n < 100; ++n) {
-      in.push_back(random_walk(300, kDims, 1000 + n));
-      init.push_back(random_walk(seed, kDims, 2000 + n));
+      in.push_back(random_walk(300, kDims, 1000 + n).cast<Scalar>());
+      init.push_back(random_walk(seed, kDims, 2000 + n).cast<Scalar>());
     }
     const double sec = median_seconds([&] { (void)gen.generate(in, init); });
-    out.push_back(figure("generate_batched100" + h, "frames/s", 100.0 * (300 - seed) / sec));
+    out.push_back(rate("generate_batched100" + h, 100.0 * static_cast<double>(300 - seed), sec));
   }
-  // Streaming step latency: 2000 frames through GeneratorStream, p50 and p99 of one step.
-  {
-    const MatrixXd in = random_walk(2000 + seed, kDims, 23), init = random_walk(seed, kDims, 24);
-    GeneratorStream<double> stream(model, gp, init);
+  if (suffix.empty()) {
+    const Matrix<Scalar> in = random_walk(2000 + seed, kDims, 23).cast<Scalar>(),
+                         init = random_walk(seed, kDims, 24).cast<Scalar>();
+    GeneratorStream<Scalar> stream(model, gp, init);
     for (Index t = 0; t < seed; ++t) (void)stream.step(in.row(t));
     std::vector<double> lat;
     lat.reserve(2000);
@@ -194,6 +253,7 @@ std::vector<Json> bench_generation(Index hidden) {
     }
     std::sort(lat.begin(), lat.end());
     out.push_back(figure("stream_step_p50" + h, "ms", lat[lat.size() / 2]));
+    out.push_back(figure("stream_step_p90" + h, "ms", lat[lat.size() * 9 / 10]));
     out.push_back(figure("stream_step_p99" + h, "ms", lat[lat.size() * 99 / 100]));
   }
   return out;
@@ -299,9 +359,11 @@ int main(int argc, char** argv) {
       emit(bench_cd<double>("double", 200, 1, 1, 1));
       for (Index hidden : {3, 100, 200}) emit(bench_cd<double>("double", hidden, 10, 1, 1));
     }
-    if (wanted(only, "omp")) emit(bench_cd<double>("double", 100, 1, 2, 1));
-    if (wanted(only, "gen"))
-      for (Json& f : bench_generation(100)) emit(std::move(f));
+    if (wanted(only, "omp")) emit(bench_cd<double>("double", 100, 1, 2, 3));
+    if (wanted(only, "gen")) {
+      for (Json& f : bench_generation<double>(100, "")) emit(std::move(f));
+      for (Json& f : bench_generation<float>(100, "_float")) emit(std::move(f));
+    }
     if (wanted(only, "dtw"))
       for (Json& f : bench_dtw()) emit(std::move(f));
     if (wanted(only, "c3d"))

@@ -45,6 +45,8 @@ TARGETS = {
     "cd1_train_h100_double_t2_passive": ("speedup_min", 1.7, ">= 1.7x over 1 thread"),
     "generate_h100": ("min", 30000.0, ">= 30,000 frames/s"),
     "generate_batched100_h100": ("min", 200000.0, ">= 200,000 frames/s"),
+    "generate_h100_float": ("min", 30000.0, ">= 30,000 frames/s"),
+    "generate_batched100_h100_float": ("min", 200000.0, ">= 200,000 frames/s"),
     "stream_step_p99_h100": ("max", 0.05, "<= 0.05 ms"),
     "dtw_600x700_full": ("max", 5.0, "<= 5 ms"),
     "dtw_600x700_band10": ("max", 2.5, "<= 2.5 ms"),
@@ -58,10 +60,12 @@ TARGETS = {
 RATIO_TARGETS = {"c3d_read_60x36000": 7.0, "c3d_write_60x36000": 7.0}
 
 
-def run_json(cmd, env=None, label=""):
-    """Runs a command that prints one JSON object; returns it, or None (with the reason)."""
+def run_json(cmd, env=None, label="", unset=()):
+    """Runs a command that prints one JSON object; returns it, or None (with the reason).
+    env: variables to set; unset: variables to remove from this process's environment."""
     print(f"[bench] {label or cmd[0]}", file=sys.stderr, flush=True)
-    full_env = dict(os.environ, **(env or {}))
+    full_env = {k: v for k, v in os.environ.items() if k not in unset}
+    full_env.update(env or {})
     proc = subprocess.run(cmd, capture_output=True, text=True, env=full_env)
     if proc.returncode != 0:
         return None, (proc.stderr.strip().splitlines() or ["exit %d" % proc.returncode])[-1]
@@ -140,7 +144,8 @@ def evaluate(rows, by_name):
         elif kind == "speedup_min":
             r["met"] = None if r["ratio"] is None else r["ratio"] >= number
         elif kind == "gemm_fraction":
-            p = peak["float" if "float" in name else "double"]
+            # The peak timed in turns with the figure, else the one of the GEMM rows.
+            p = r.get("gemm_peak_gflops") or peak["float" if "float" in name else "double"]
             r["gemm_peak_gflops"] = p
             r["ratio"] = r["value"] / p if p else None
             r["ratio_meaning"] = "fraction of the GEMM peak"
@@ -165,8 +170,8 @@ def build_rows(ours, numpy64, numpy32, dtw_peers, c3d_peers):
         if name.startswith("gemm_peak"):
             add(f, note="Eigen 512x512 GEMM, one thread")
         elif name.startswith("cd") and "_t2" in name:
-            one = by_name.get(name.split("_t2")[0])
-            add(f, peer_name="fetrans, 1 thread", peer_value=one and one["value"],
+            one = f.get("one_thread_value") or (by_name.get(name.split("_t2")[0]) or {}).get("value")
+            add(f, peer_name="fetrans, 1 thread", peer_value=one,
                 note="OpenMP 1 -> 2 threads" +
                 (", OMP_WAIT_POLICY=passive" if name.endswith("_passive") else ""))
             rows[-1]["peer"] = "fetrans, 1 thread"
@@ -178,10 +183,16 @@ def build_rows(ours, numpy64, numpy32, dtw_peers, c3d_peers):
                 peer_value=pv, note="FLOPs/frame %d" % f["flops_per_frame"])
             rows.append({"name": name + "_gflops", "unit": "GFLOP/s", "value": f["gflops"],
                          "peer": "", "peer_value": None, "ratio": None,
+                         "gemm_peak_gflops": f.get("gemm_peak_gflops"),
                          "note": "FLOPs/frame %d" % f["flops_per_frame"]})
         elif name.startswith("generate"):
-            pv = np64.get(name)
-            add(f, peer=pv, peer_name="NumPy float64", peer_value=pv)
+            table, dtype = (np32, "float32") if name.endswith("_float") else (np64, "float64")
+            pv = table.get(name.removesuffix("_float"))
+            add(f, peer=pv, peer_name="NumPy " + dtype, peer_value=pv,
+                note="FLOPs/frame %d" % f["flops_per_frame"])
+            rows.append({"name": name + "_gflops", "unit": "GFLOP/s", "value": f["gflops"],
+                         "peer": "", "peer_value": None, "ratio": None,
+                         "note": "FLOPs/frame %d" % f["flops_per_frame"]})
         elif name.startswith("stream_step"):
             add(f, note="GeneratorStream::step latency")
         elif name.startswith("dtw"):
@@ -212,21 +223,27 @@ def fmt(x, unit=""):
 
 
 def feasibility_notes(ours, rows):
-    """For the training targets relative to NumPy: the GFLOP/s they need (FLOPs per frame of
-    cd_trainer.hpp times the frame rate), against the one-thread GEMM peak measured here."""
+    """For the speed targets of figures with a FLOP count (training relative to NumPy,
+    generation in frames/s): the GFLOP/s they need (FLOPs per frame times the frame rate),
+    against the one-thread GEMM peak measured here."""
     peak = {f["name"]: f["value"] for f in ours if f["name"].startswith("gemm_peak")}
     flops = {f["name"]: f["flops_per_frame"] for f in ours if "flops_per_frame" in f}
     notes = []
     for r in rows:
-        if TARGETS.get(r["name"], ("",))[0] != "ratio_min" or not r["peer_value"]:
+        kind, number, text = TARGETS.get(r["name"], ("", 0, ""))
+        if r["name"] not in flops or kind not in ("ratio_min", "min"):
             continue
-        need = TARGETS[r["name"]][1] * r["peer_value"] * flops[r["name"]] * 1e-9
+        if kind == "ratio_min" and not r["peer_value"]:
+            continue
+        rate = number * r["peer_value"] if kind == "ratio_min" else number
+        need = rate * flops[r["name"]] * 1e-9
         p = peak.get("gemm_peak_" + ("float" if r["name"].endswith("float") else "double"))
         if p and need > p:
-            notes.append(f"{r['name']}: {TARGETS[r['name']][1]:g}x NumPy would take "
-                         f"{need:.0f} GFLOP/s ({flops[r['name']]:,.0f} FLOPs/frame), above the "
-                         f"one-thread GEMM peak of {p:.0f} GFLOP/s measured here: out of reach "
-                         "at these shapes, however the step is written.")
+            target = f"{number:g}x NumPy" if kind == "ratio_min" else text
+            notes.append(f"{r['name']}: {target} would take {need:.0f} GFLOP/s "
+                         f"({flops[r['name']]:,.0f} FLOPs/frame), above the one-thread GEMM peak "
+                         f"of {p:.0f} GFLOP/s measured here: out of reach on one thread at these "
+                         "shapes, however the step is written.")
     return notes
 
 
@@ -240,9 +257,13 @@ def summary_markdown(info, rows, missing):
         f"`{m['commit'][:12]}`{' (with uncommitted changes)' if m['commit_dirty'] else ''}; "
         f"{m['date']}.",
         f"Load average at the start {', '.join(f'{x:.2f}' for x in m['load_average_start'])}, "
-        f"at the end {', '.join(f'{x:.2f}' for x in m['load_average_end'])}: **the machine was "
-        "shared and loaded while these figures were taken** (other jobs on its cores), so they "
-        "are noisy and the 2-thread figure especially so.",
+        f"at the end {', '.join(f'{x:.2f}' for x in m['load_average_end'])}"
+        + (": **the machine was shared and loaded while these figures were taken** (other jobs "
+           "on its cores), so they are noisy and the 2-thread figure especially so."
+           if m["load_average_start"][0] > 0.5 * m["cores"] else
+           " (the benchmarks' own load included).")
+        + " A virtual machine's speed also drifts with its host's other guests: figures that "
+        "are compared with each other are timed in turns (see the notes).",
         "",
         f"Medians of {info['repeats']} runs after a warm-up, one thread unless said, timed by "
         + ("the process's CPU time (fetrans and NumPy; the stream_step latencies by the wall clock). "
@@ -271,10 +292,13 @@ def summary_markdown(info, rows, missing):
               "rows, no history noise); fetrans trains whole epochs through CdTrainer::train "
               "(shuffling, gathering, Philox random numbers, history noise included).",
               "- dtaidistance (cost only) computes no path; fetrans and the (path) peers do.",
-              "- _t2 rows: the trainer opens an OpenMP team per minibatch of 100 frames. With "
-              "libgomp's default (spinning) wait policy, on a machine whose cores are taken by "
-              "other jobs, 2 threads are far slower than 1; the _passive row repeats it with "
-              "OMP_WAIT_POLICY=passive. Neither says what 2 idle cores would do.",
+              "- Timed in turns: each one-thread training figure with the GEMM peak its "
+              "GFLOP/s row is a fraction of, each _t2 row with its one-thread peer (the host's "
+              "other virtual machines make this machine's speed drift between runs).",
+              "- _t2 rows: one OpenMP region per minibatch of 100 frames (its chunks, then the "
+              "update in fixed column jobs). libgomp's default wait policy spins; the _passive "
+              "row repeats it with OMP_WAIT_POLICY=passive (what ./run sets), whose sleeping "
+              "threads are woken twice per minibatch.",
               "- Not measured yet: PyTorch, more than 2 threads, the scaling "
               "of training from 10k to 1M frames and its peak memory, the end-to-end evaluation."]
     for what, why in missing:
@@ -296,8 +320,9 @@ def main():
                                 "rows the speedup over one thread"}
     missing = []
     with tempfile.TemporaryDirectory(prefix="fetrans-bench-") as work:
+        # libgomp's default wait policy (./run exports OMP_WAIT_POLICY=passive): the _t2 row.
         ours, err = run_json([args.bench, "--repeats", str(args.repeats), "--workdir", work,
-                              *clock], label="fetrans_bench")
+                              *clock], label="fetrans_bench", unset=("OMP_WAIT_POLICY",))
         if ours is None:
             sys.exit(f"[bench] fetrans_bench failed: {err}")
         # Under load, OpenMP threads that spin while they wait (libgomp's default) steal the
@@ -321,7 +346,7 @@ def main():
         if err:
             missing.append(("NumPy peer (float64)", err))
         numpy32, err = run_json([py, str(PEERS / "numpy_iotrbm.py"), *common, "--hidden", "3",
-                                 "100", "--cd", "1", "--dtype", "float32", "--gen-hidden"],
+                                 "100", "--cd", "1", "--dtype", "float32", "--gen-hidden", "100"],
                                 ONE_THREAD, "NumPy peer (float32)")
         if err:
             missing.append(("NumPy peer (float32)", err))
