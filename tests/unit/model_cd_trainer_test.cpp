@@ -215,6 +215,34 @@ TEST(CdTrainer, DivergingLearningRateRaisesNumericalErrorWithTheEpoch) {
   }
 }
 
+// Weights that overflow within the first epoch are caught by the per-minibatch check (one sum of
+// every weight), named, and reported the same way on 1 and 2 threads.
+TEST(CdTrainer, WeightsThatOverflowAreNamedWithTheirEpochAndMinibatch) {
+  const auto teacher = make_teacher(test_seed());
+  const auto data = teacher_sequences(teacher, 4, 60, 7);
+  CdParams p = quick_params();
+  p.learning_rate = 1e300;
+  p.learning_rate_autoregressive = 1e300;
+  std::string first_message;
+  for (int threads : {1, 2}) {
+    p.threads = threads;
+    try {
+      CdTrainer<double>(small_params(3, 2, 2), p).train(data);
+      FAIL() << "no error on " << threads << " threads";
+    } catch (const NumericalError& e) {
+      ASSERT_TRUE(e.epoch().has_value());
+      EXPECT_EQ(*e.epoch(), 1);
+      const std::string names[] = {"W", "c", "d", "C", "P", "D", "Q"};
+      EXPECT_NE(std::find(std::begin(names), std::end(names), e.quantity()), std::end(names))
+          << e.quantity();
+      EXPECT_NE(std::string(e.what()).find("became non-finite in minibatch"), std::string::npos)
+          << e.what();
+      if (first_message.empty()) first_message = e.what();
+      EXPECT_EQ(e.what(), first_message);
+    }
+  }
+}
+
 TEST(CdTrainer, ProgressCallbackReportsAndCancels) {
   const auto teacher = make_teacher(test_seed());
   const auto data = teacher_sequences(teacher, 4, 60, 8);
