@@ -209,7 +209,8 @@ double generation_flops_per_frame(Index hidden, int gibbs_steps) {
 }
 
 /// One stream (2000 frames, the NumPy peer's shape), 100 sequences of 300 frames together, and
-/// the latency of GeneratorStream::step (p50 and p99 of 2000 steps, wall clock; double only).
+/// the latency of GeneratorStream::step (p50, p90 and p99 of 2000 steps, wall clock; double
+/// only).
 template <class Scalar>
 std::vector<Json> bench_generation(Index hidden, const std::string& suffix) {
   const Iotrbm<Scalar> model = random_model<Scalar>(hidden);

@@ -49,7 +49,7 @@ void require_checksum(const nlohmann::json& document, const std::string& source)
     throw ParseError(source, "checksum missing: edited by hand or corrupt");
 }
 
-int check_document_header(const nlohmann::json& document, const char* format, int max_version,
+void check_document_header(const nlohmann::json& document, const char* format, int max_version,
                           const std::string& what, const std::string& source) {
   if (!document.is_object())
     throw InvalidArgument(source + ": expected a JSON object, got " + std::string(document.type_name()));
@@ -60,13 +60,11 @@ int check_document_header(const nlohmann::json& document, const char* format, in
   const auto& version_field = required_field(document, "version", source);
   if (!version_field.is_number_integer())
     throw InvalidArgument(source + ": 'version' must be an integer");
-  const int version = version_field.get<int>();
-  if (version > max_version)
+  if (version_field.get<int>() > max_version)
     throw InvalidArgument(source + ": " + what + " format version " + version_field.dump() +
                           " is newer than this fetrans (" + fetrans::version() + ") reads (" +
                           std::to_string(max_version) + "); upgrade fetrans");
   verify_checksum(document, source);
-  return version;
 }
 
 nlohmann::json read_model_document(const std::string& path) {

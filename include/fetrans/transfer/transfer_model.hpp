@@ -57,8 +57,8 @@ void require_checksum(const nlohmann::json& document, const std::string& source)
 /// Checks the header of one of fetrans's JSON documents: "format" must be `format` (else
 /// "<source>: not a fetrans <what> file ('format' is …)") and "version" an integer no newer
 /// than `max_version` ("… version N is newer than this fetrans (…) reads (M); upgrade
-/// fetrans"); then verify_checksum(). Returns the version.
-int check_document_header(const nlohmann::json& document, const char* format, int max_version,
+/// fetrans"); then verify_checksum().
+void check_document_header(const nlohmann::json& document, const char* format, int max_version,
                           const std::string& what, const std::string& source);
 
 /// Reads and parses a model or model bank file: IoError when unreadable, ParseError naming the
